@@ -1,0 +1,18 @@
+# bimesh_add_plugin(<name> SOURCES <files...> [LIBRARIES <libs...>])
+#
+# Builds a stage plugin: a Qt plugin MODULE with JSON metadata (<name>.json next to the sources)
+# that links the bimesh core. It lands in bin/plugins in the build tree, so tools find it at once.
+function(bimesh_add_plugin name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBRARIES" ${ARGN})
+  set(target "bimesh_plugin_${name}")
+  add_library(${target} MODULE ${ARG_SOURCES})
+  set_target_properties(${target} PROPERTIES
+    AUTOMOC ON
+    OUTPUT_NAME "bimesh_${name}"
+    PREFIX "lib"
+    LIBRARY_OUTPUT_DIRECTORY "${BIMESH_PLUGIN_OUTPUT_DIRECTORY}"
+    INSTALL_RPATH "$ORIGIN/..")
+  target_link_libraries(${target} PRIVATE bimesh::core bimesh::pluginapi bimesh_warnings ${ARG_LIBRARIES})
+  install(TARGETS ${target} LIBRARY DESTINATION "${BIMESH_INSTALL_PLUGINDIR}" COMPONENT runtime)
+  set_property(GLOBAL APPEND PROPERTY BIMESH_PLUGIN_TARGETS ${target})
+endfunction()

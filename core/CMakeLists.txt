@@ -1,0 +1,49 @@
+# bimesh core: mesh types, I/O, quality, algorithms and the stage contract. Plain C++ with no Qt.
+
+add_library(bimesh_core SHARED
+  src/core/Error.cpp
+  src/core/Progress.cpp
+  src/core/Data.cpp
+  src/mesh/SurfaceMesh.cpp
+  src/mesh/TetMesh.cpp
+  src/mesh/MeshConvert.cpp
+  src/stage/Param.cpp
+  src/stage/Metrics.cpp
+  src/stage/Stage.cpp
+  src/stage/Registry.cpp
+  src/stage/Runner.cpp
+  src/stage/Json.cpp
+  src/stage/Pipeline.cpp
+  src/quality/Quality.cpp
+  src/io/IoUtil.cpp
+  src/io/MeshIO.cpp
+  src/io/FormatOff.cpp
+  src/io/FormatPly.cpp
+  src/io/FormatStl.cpp
+  src/io/FormatObj.cpp
+  src/io/FormatMcell.cpp
+  src/io/FormatMedit.cpp
+  src/io/FormatVtkLegacy.cpp
+  src/io/FormatVtkXml.cpp
+  src/io/FormatGmsh.cpp
+  src/io/FormatTetgen.cpp
+  src/util/Text.cpp
+)
+add_library(bimesh::core ALIAS bimesh_core)
+set_target_properties(bimesh_core PROPERTIES
+  OUTPUT_NAME bimesh
+  VERSION ${PROJECT_VERSION}
+  SOVERSION ${PROJECT_VERSION_MAJOR})
+target_include_directories(bimesh_core
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(bimesh_core
+  PUBLIC Eigen3::Eigen OpenMeshCore nlohmann_json::nlohmann_json
+  PRIVATE bimesh_warnings OpenMeshTools TBB::tbb ${VTK_LIBRARIES} ZLIB::ZLIB)
+target_compile_definitions(bimesh_core PUBLIC _USE_MATH_DEFINES)
+vtk_module_autoinit(TARGETS bimesh_core MODULES ${VTK_LIBRARIES})
+install(TARGETS bimesh_core EXPORT bimeshTargets
+  LIBRARY DESTINATION "${BIMESH_INSTALL_LIBDIR}" COMPONENT runtime NAMELINK_COMPONENT sdk)
+install(DIRECTORY include/bimesh DESTINATION include COMPONENT sdk)
+
+add_subdirectory(pluginhost)

@@ -1,0 +1,3 @@
+# Stage plugins. Each folder is one Qt plugin, a thin adapter over functions in core/.
+add_subdirectory(quality)
+add_subdirectory(convert)

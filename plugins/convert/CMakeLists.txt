@@ -1,0 +1,1 @@
+bimesh_add_plugin(convert SOURCES ConvertPlugin.h ConvertPlugin.cpp convert.json)

@@ -1,0 +1,1 @@
+# Bundled resources: examples, icons.
