@@ -1,1 +1,11 @@
-# Packaging
+# Installers through CPack: `cpack -G DEB` or `cpack -G TGZ` in the build folder.
+set(CPACK_PACKAGE_NAME "bimesh")
+set(CPACK_PACKAGE_VENDOR "bimesh developers")
+set(CPACK_PACKAGE_CONTACT "bimesh developers <bimesh@example.org>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "${PROJECT_DESCRIPTION}")
+set(CPACK_PACKAGE_VERSION "${PROJECT_VERSION}")
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_SECTION "science")
+set(CPACK_COMPONENTS_ALL runtime)
+include(CPack)

@@ -1,1 +1,64 @@
-# Tests
+# The test suite: GoogleTest binaries run through ctest, plus interoperability scripts that use
+# meshcheck.py, meshio and gmsh when they are installed.
+
+find_package(Qt6 REQUIRED COMPONENTS Core)
+
+add_library(bimesh_test_support STATIC support/TestMeshes.cpp)
+target_link_libraries(bimesh_test_support PUBLIC bimesh::core)
+target_include_directories(bimesh_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+if(EXISTS "${BIMESH_SHARED_DATA}/MANIFEST.md")
+  target_compile_definitions(bimesh_test_support PUBLIC BIMESH_SHARED_DATA_DIR="${BIMESH_SHARED_DATA}")
+else()
+  message(STATUS "shared data not found at ${BIMESH_SHARED_DATA}: tests on real inputs will be skipped")
+endif()
+
+# Test-only plugins: never installed, kept out of bin/plugins.
+set(BIMESH_TEST_PLUGIN_DIR "${PROJECT_BINARY_DIR}/tests/plugins")
+foreach(name slow wrongapi)
+  add_library(bimesh_test_${name} MODULE testplugins/${name}/${name}.json)
+  file(GLOB _src testplugins/${name}/*.cpp testplugins/${name}/*.h)
+  target_sources(bimesh_test_${name} PRIVATE ${_src})
+  set_target_properties(bimesh_test_${name} PROPERTIES AUTOMOC ON PREFIX "lib" OUTPUT_NAME "bimesh_test_${name}"
+    LIBRARY_OUTPUT_DIRECTORY "${BIMESH_TEST_PLUGIN_DIR}")
+  target_link_libraries(bimesh_test_${name} PRIVATE bimesh::pluginapi)
+endforeach()
+
+set(_defs
+  BIMESH_PLUGIN_DIR="${BIMESH_PLUGIN_OUTPUT_DIRECTORY}"
+  BIMESH_TEST_PLUGIN_DIR="${BIMESH_TEST_PLUGIN_DIR}"
+  BIMESH_CLI="$<TARGET_FILE:bimesh_cli>"
+  BIMESH_VERSION="${PROJECT_VERSION}")
+
+add_executable(bimesh_core_tests
+  core/ParamTest.cpp core/ProgressTest.cpp core/RunnerTest.cpp core/QualityTest.cpp core/SurfaceMeshTest.cpp
+  core/IoRoundTripTest.cpp core/IoBadFileTest.cpp core/PipelineTest.cpp)
+target_link_libraries(bimesh_core_tests PRIVATE bimesh_test_support GTest::gtest_main bimesh_warnings)
+
+add_executable(bimesh_host_tests plugins/PluginHostTest.cpp cli/CliTest.cpp)
+target_link_libraries(bimesh_host_tests PRIVATE bimesh_test_support bimesh::pluginhost GTest::gtest bimesh_warnings)
+target_compile_definitions(bimesh_host_tests PRIVATE ${_defs})
+add_dependencies(bimesh_host_tests bimesh_cli bimesh_test_slow bimesh_test_wrongapi)
+
+include(GoogleTest)
+gtest_discover_tests(bimesh_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+gtest_discover_tests(bimesh_host_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300
+  ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+
+# Agreement with the independent judge and readability of our files by meshio and gmsh.
+find_program(BIMESH_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(BIMESH_SYSTEM_PYTHON)
+  add_test(NAME meshcheck_agreement
+    COMMAND ${BIMESH_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/meshcheck_agreement.py
+            --bimesh $<TARGET_FILE:bimesh_cli> --meshcheck ${BIMESH_MESHCHECK} --data ${BIMESH_SHARED_DATA})
+  add_test(NAME format_interop
+    COMMAND ${BIMESH_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/format_interop.py
+            --bimesh $<TARGET_FILE:bimesh_cli> --meshcheck ${BIMESH_MESHCHECK} --work ${CMAKE_CURRENT_BINARY_DIR}/interop)
+  set_tests_properties(meshcheck_agreement format_interop PROPERTIES TIMEOUT 900 SKIP_RETURN_CODE 77)
+endif()
+
+# The documented example plugin, built from docs/ exactly as a developer would copy it.
+add_subdirectory(${PROJECT_SOURCE_DIR}/docs/examples/scale-plugin ${CMAKE_CURRENT_BINARY_DIR}/example-plugin)
+set_target_properties(bimesh_example_scale PROPERTIES LIBRARY_OUTPUT_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/example-plugin/plugins")
+add_dependencies(bimesh_host_tests bimesh_example_scale)
+target_compile_definitions(bimesh_host_tests PRIVATE
+  BIMESH_EXAMPLE_PLUGIN_DIR="${CMAKE_CURRENT_BINARY_DIR}/example-plugin/plugins")

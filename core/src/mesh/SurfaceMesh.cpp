@@ -24,8 +24,7 @@ public:
 };
 
 struct Orientation {
-  std::vector<char> flip;            // per face: store reversed
-  std::vector<std::uint32_t> order;  // faces in breadth-first order, part by part
+  std::vector<char> flip;  // per face: store reversed
 };
 
 // Orients every edge-connected part consistently across its manifold edges, keeping the
@@ -68,27 +67,28 @@ Orientation orientConsistently(const std::vector<Triangle>& F, const std::vector
   }
   Orientation o;
   o.flip.assign(F.size(), 0);
-  o.order.reserve(F.size());
+  std::vector<std::uint32_t> order;  // breadth-first, part by part
+  order.reserve(F.size());
   std::vector<char> seen(F.size(), 0);
   for (std::uint32_t seed = 0; seed < F.size(); ++seed) {
     if (!valid[seed] || seen[seed]) continue;
-    const std::size_t begin = o.order.size();
+    const std::size_t begin = order.size();
     seen[seed] = 1;
-    o.order.push_back(seed);
-    for (std::size_t q = begin; q < o.order.size(); ++q) {
-      const std::uint32_t f = o.order[q];
+    order.push_back(seed);
+    for (std::size_t q = begin; q < order.size(); ++q) {
+      const std::uint32_t f = order[q];
       for (std::uint32_t k = offsets[f]; k < offsets[f + 1]; ++k) {
         const std::uint32_t g = adj[k] & 0x7fffffffu;
         if (seen[g]) continue;  // a conflict here means the part is not orientable
         seen[g] = 1;
         o.flip[g] = char(o.flip[f] ^ (adj[k] >> 31));
-        o.order.push_back(g);
+        order.push_back(g);
       }
     }
     std::size_t flipped = 0;
-    for (std::size_t q = begin; q < o.order.size(); ++q) flipped += std::size_t(o.flip[o.order[q]]);
-    if (2 * flipped > o.order.size() - begin)
-      for (std::size_t q = begin; q < o.order.size(); ++q) o.flip[o.order[q]] ^= 1;
+    for (std::size_t q = begin; q < order.size(); ++q) flipped += std::size_t(o.flip[order[q]]);
+    if (2 * flipped > order.size() - begin)
+      for (std::size_t q = begin; q < order.size(); ++q) o.flip[order[q]] ^= 1;
   }
   return o;
 }
@@ -128,7 +128,9 @@ SurfaceMesh buildSurfaceMesh(const TriangleArrays& arrays, SurfaceBuildReport* r
   std::vector<bool> used(n, false);
 
   QuietOpenMesh quiet;
-  for (std::uint32_t f : orient.order) {
+  // Faces are added in file order, so that face i of the mesh is face i of the file.
+  for (std::uint32_t f = 0; f < F.size(); ++f) {
+    if (!valid[f]) continue;
     Triangle t = F[f];
     if (orient.flip[f]) std::swap(t[1], t[2]);
     SurfaceMesh::VertexHandle vh[3] = {handles[t[0]], handles[t[1]], handles[t[2]]};

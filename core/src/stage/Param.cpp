@@ -250,6 +250,9 @@ ParamSet resolveParams(const std::vector<ParamSpec>& specs, const ParamInput& gi
     if (auto it = given.find(spec.key); it != given.end()) {
       if (auto text = std::get_if<std::string>(&it->second)) value = parseParamValue(spec, *text);
       else value = std::get<ParamValue>(it->second);
+      // A string for a non-text parameter is its text form ("1.5%" from a pipeline file).
+      if (auto s = std::get_if<std::string>(&value); s && spec.type != ParamType::String && spec.type != ParamType::Choice)
+        value = parseParamValue(spec, *s);
     }
     value = coerce(spec, value);
     switch (spec.type) {

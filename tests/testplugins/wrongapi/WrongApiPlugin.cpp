@@ -1,0 +1,1 @@
+#include "WrongApiPlugin.h"
