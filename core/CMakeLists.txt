@@ -15,6 +15,7 @@ add_library(bimesh_core SHARED
   src/stage/Json.cpp
   src/stage/Pipeline.cpp
   src/quality/Quality.cpp
+  src/remesh/MarchingCubes.cpp
   src/io/IoUtil.cpp
   src/io/MeshIO.cpp
   src/io/FormatOff.cpp
