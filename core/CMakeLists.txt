@@ -7,6 +7,8 @@ add_library(bimesh_core SHARED
   src/mesh/SurfaceMesh.cpp
   src/mesh/TetMesh.cpp
   src/mesh/MeshConvert.cpp
+  src/geometry/TriangleBvh.cpp
+  src/geometry/SpatialOrder.cpp
   src/stage/Param.cpp
   src/stage/Metrics.cpp
   src/stage/Stage.cpp
