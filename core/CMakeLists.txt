@@ -8,6 +8,7 @@ add_library(bimesh_core SHARED
   src/mesh/TetMesh.cpp
   src/mesh/MeshConvert.cpp
   src/geometry/TriangleBvh.cpp
+  src/geometry/WindingNumber.cpp
   src/geometry/SpatialOrder.cpp
   src/stage/Param.cpp
   src/stage/Metrics.cpp
