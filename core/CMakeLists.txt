@@ -7,8 +7,10 @@ add_library(bimesh_core SHARED
   src/mesh/SurfaceMesh.cpp
   src/mesh/TetMesh.cpp
   src/mesh/MeshConvert.cpp
+  src/geometry/Predicates.cpp
   src/geometry/TriangleBvh.cpp
   src/geometry/WindingNumber.cpp
+  src/geometry/SelfIntersection.cpp
   src/geometry/SpatialOrder.cpp
   src/stage/Param.cpp
   src/stage/Metrics.cpp
@@ -34,6 +36,9 @@ add_library(bimesh_core SHARED
   src/util/Text.cpp
 )
 add_library(bimesh::core ALIAS bimesh_core)
+# Exact predicates rely on every rounding step of their error-free transforms: no fused a*b+c.
+set_source_files_properties(src/geometry/Predicates.cpp PROPERTIES
+  COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=off>")
 set_target_properties(bimesh_core PROPERTIES
   OUTPUT_NAME bimesh
   VERSION ${PROJECT_VERSION}
