@@ -11,6 +11,7 @@ add_library(bimesh_core SHARED
   src/geometry/TriangleBvh.cpp
   src/geometry/WindingNumber.cpp
   src/geometry/SelfIntersection.cpp
+  src/geometry/SurfaceDistance.cpp
   src/geometry/SpatialOrder.cpp
   src/stage/Param.cpp
   src/stage/Metrics.cpp

@@ -32,7 +32,7 @@ set(_defs
 add_executable(bimesh_core_tests
   core/ParamTest.cpp core/ProgressTest.cpp core/RunnerTest.cpp core/QualityTest.cpp core/SurfaceMeshTest.cpp
   core/IoRoundTripTest.cpp core/IoBadFileTest.cpp core/PipelineTest.cpp
-  core/GeometryBvhTest.cpp core/WindingNumberTest.cpp core/SelfIntersectionTest.cpp
+  core/GeometryBvhTest.cpp core/WindingNumberTest.cpp core/SelfIntersectionTest.cpp core/SurfaceDistanceTest.cpp
   remesh/MarchingCubesTest.cpp)
 target_link_libraries(bimesh_core_tests PRIVATE bimesh_test_support GTest::gtest_main bimesh_warnings)
 
