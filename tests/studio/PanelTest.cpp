@@ -1,0 +1,165 @@
+// The stage panel generated from a stage's declaration: each parameter type becomes the right
+// widget with its default, range, unit and help, advanced ones are tucked away, and values
+// typed into the widgets are what the stage gets (and what is recorded for pipelines).
+#include "StudioTestSupport.h"
+
+#include "panel/ParamEditors.h"
+#include "panel/StagePanel.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QToolButton>
+
+using namespace bimesh;
+using namespace bimesh::studio;
+
+namespace {
+void typeInto(QWidget* w, const QString& text) {
+  w->setFocus();
+  QTest::keyClick(w, Qt::Key_A, Qt::ControlModifier);
+  QTest::keyClicks(w, text);
+  QTest::keyClick(w, Qt::Key_Tab);
+}
+}  // namespace
+
+class PanelTest : public QObject {
+  Q_OBJECT
+private slots:
+  void widgetsFollowTheDeclaration() {
+    Studio studio(Studio::Plugins::None);
+    studio.registry().add(std::make_shared<support::EchoParamsStage>());
+    StagePanel panel(studio);
+    panel.setStage(QStringLiteral("test.echo"));
+
+    auto* flag = qobject_cast<QCheckBox*>(panel.editor(QStringLiteral("flag"))->editor());
+    QVERIFY(flag);
+    QVERIFY(!flag->isChecked());
+
+    auto* count = qobject_cast<QSpinBox*>(panel.editor(QStringLiteral("count"))->editor());
+    QVERIFY(count);
+    QCOMPARE(count->minimum(), 2);
+    QCOMPARE(count->maximum(), 500);
+    QCOMPARE(count->value(), 12);
+    QCOMPARE(count->suffix(), QStringLiteral(" cells"));
+    QVERIFY(count->toolTip().contains(QStringLiteral("How many cells")));
+    QVERIFY(count->toolTip().contains(QStringLiteral("2 to 500")));
+
+    auto* ratio = qobject_cast<QDoubleSpinBox*>(panel.editor(QStringLiteral("ratio"))->editor());
+    QVERIFY(ratio);
+    QCOMPARE(ratio->minimum(), 0.0);
+    QCOMPARE(ratio->maximum(), 1.0);
+    QCOMPARE(ratio->value(), 0.25);
+
+    ParamEditor* size = panel.editor(QStringLiteral("size"));
+    auto* sizeSpin = qobject_cast<QDoubleSpinBox*>(size->editor());
+    auto* unit = size->findChild<QComboBox*>(QStringLiteral("unit"));
+    QVERIFY(sizeSpin && unit);
+    QCOMPARE(sizeSpin->value(), 1.5);  // 1.5 % of the diagonal
+    QVERIFY(unit->currentData().toBool());
+    QCOMPARE(std::get<std::string>(size->value()), std::string("1.5%"));
+
+    auto* mode = qobject_cast<QComboBox*>(panel.editor(QStringLiteral("mode"))->editor());
+    QVERIFY(mode);
+    QCOMPARE(mode->count(), 3);
+    QCOMPARE(mode->currentText(), QStringLiteral("Mode A"));
+    QCOMPARE(mode->itemData(1, Qt::ToolTipRole).toString(), QStringLiteral("the second"));
+
+    auto* label = qobject_cast<QLineEdit*>(panel.editor(QStringLiteral("label"))->editor());
+    QVERIFY(label);
+    QCOMPARE(label->text(), QStringLiteral("none"));
+
+    // Advanced parameters are hidden until asked for.
+    ParamEditor* expert = panel.editor(QStringLiteral("expert"));
+    QVERIFY(panel.advancedSection()->isAncestorOf(expert));
+    panel.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&panel));
+    QVERIFY(!expert->isVisible());
+    panel.findChild<QToolButton*>(QStringLiteral("advancedToggle"))->click();
+    QVERIFY(expert->isVisible());
+
+    // Defaults come back.
+    count->setValue(99);
+    panel.resetDefaults();
+    QCOMPARE(count->value(), 12);
+  }
+
+  void typedValuesReachTheStage() {
+    const auto dir = support::scratch("panel");
+    Studio studio(Studio::Plugins::None);
+    studio.registry().add(std::make_shared<support::EchoParamsStage>());
+    StagePanel panel(studio);
+    panel.setStage(QStringLiteral("test.echo"));
+    panel.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&panel));
+    const ModelId id = support::openAndWait(studio, support::writeSphere(dir));
+    QVERIFY(id);
+    QCOMPARE(panel.inputSelector(QStringLiteral("surface"))->currentData().toULongLong(), id);
+
+    QTest::keyClick(panel.editor(QStringLiteral("flag"))->editor(), Qt::Key_Space);
+    typeInto(panel.editor(QStringLiteral("count"))->editor(), QStringLiteral("17"));
+    typeInto(panel.editor(QStringLiteral("ratio"))->editor(), QStringLiteral("0.75"));
+    typeInto(panel.editor(QStringLiteral("size"))->editor(), QStringLiteral("2.5"));
+    auto* mode = qobject_cast<QComboBox*>(panel.editor(QStringLiteral("mode"))->editor());
+    mode->setFocus();
+    QTest::keyClick(mode, Qt::Key_Down);
+    typeInto(panel.editor(QStringLiteral("label"))->editor(), QStringLiteral("hello"));
+    panel.findChild<QToolButton*>(QStringLiteral("advancedToggle"))->click();
+    typeInto(panel.editor(QStringLiteral("expert"))->editor(), QStringLiteral("-2.25"));
+
+    Metrics got;
+    bool done = false;
+    connect(&studio.runner(), &StageRunner::jobFinished, this, [&](StageJob* job, bool) {
+      got = job->result().output.metrics;
+      done = true;
+    });
+    QTest::mouseClick(panel.runButton(), Qt::LeftButton);
+    QVERIFY(QTest::qWaitFor([&] { return done; }, 10000));
+
+    QCOMPARE(got.number("got.flag"), 1.0);
+    QCOMPARE(got.number("got.count"), 17.0);
+    QCOMPARE(got.number("got.ratio"), 0.75);
+    QCOMPARE(*std::get_if<std::string>(got.find("got.mode")), std::string("b"));
+    QCOMPARE(*std::get_if<std::string>(got.find("got.label")), std::string("hello"));
+    QCOMPARE(got.number("got.expert"), -2.25);
+    // 2.5 % of the sphere's diagonal, resolved by the core exactly as a replay would.
+    const double diagonal = studio.document().model(id)->data.bounds().diagonal();
+    QVERIFY(got.number("got.size") == 2.5 / 100.0 * diagonal);
+
+    // The run is recorded with the values as given.
+    const RunRecord& run = studio.document().provenance().runs().back();
+    QCOMPARE(std::get<std::string>(run.params.at("size")), std::string("2.5%"));
+    QCOMPARE(std::get<std::int64_t>(run.params.at("count")), std::int64_t(17));
+  }
+
+  void switchingUnitsGivesAbsoluteLengths() {
+    Studio studio(Studio::Plugins::None);
+    studio.registry().add(std::make_shared<support::EchoParamsStage>());
+    StagePanel panel(studio);
+    panel.setStage(QStringLiteral("test.echo"));
+    ParamEditor* size = panel.editor(QStringLiteral("size"));
+    size->findChild<QComboBox*>(QStringLiteral("unit"))->setCurrentIndex(1);
+    qobject_cast<QDoubleSpinBox*>(size->editor())->setValue(0.4);
+    const Length l = std::get<Length>(size->value());
+    QCOMPARE(l.value, 0.4);
+    QVERIFY(!l.relative);
+    size->setValue(std::string("3%"));
+    QCOMPARE(std::get<std::string>(size->value()), std::string("3%"));
+  }
+
+  void missingInputIsReportedNotRun() {
+    Studio studio(Studio::Plugins::None);
+    studio.registry().add(std::make_shared<support::EchoParamsStage>());
+    StagePanel panel(studio);
+    panel.setStage(QStringLiteral("test.echo"));
+    QVERIFY(!panel.run());
+    QVERIFY(panel.findChild<QLabel*>(QStringLiteral("status"))->text().contains(QStringLiteral("needs an input")));
+  }
+};
+
+BIMESH_STUDIO_TEST(PanelTest, "panel");
+#include "PanelTest.moc"

@@ -1,0 +1,140 @@
+#include "StudioTestSupport.h"
+
+#include <QUndoStack>
+
+#include "support/TestMeshes.h"
+
+#include <QSignalSpy>
+
+namespace bimesh::studio::support {
+
+std::map<std::string, TestFactory>& testRegistry() {
+  static std::map<std::string, TestFactory> r;
+  return r;
+}
+
+std::filesystem::path scratch(const std::string& name) { return bimesh::test::scratchDir("studio_" + name); }
+
+QString writeSphere(const std::filesystem::path& dir, const std::string& file, int levels) {
+  auto mesh = std::make_shared<SurfaceMesh>(buildSurfaceMesh(bimesh::test::icosphere(levels, 2.0)));
+  std::filesystem::create_directories(dir);
+  const auto path = dir / file;
+  writeFile(path, Data(std::shared_ptr<const SurfaceMesh>(mesh)));
+  return QString::fromStdString(path.string());
+}
+
+QString writeCubeTets(const std::filesystem::path& dir, const std::string& file, int n) {
+  auto mesh = std::make_shared<TetMesh>(bimesh::test::cubeTets(n, 1.0));
+  std::filesystem::create_directories(dir);
+  const auto path = dir / file;
+  writeFile(path, Data(std::shared_ptr<const TetMesh>(mesh)));
+  return QString::fromStdString(path.string());
+}
+
+bool waitFor(Job* job, int timeoutMs) {
+  if (!job) return false;
+  QPointer<Job> guard(job);
+  bool finished = false;
+  QObject::connect(job, &Job::finished, job, [&finished] { finished = true; });
+  return QTest::qWaitFor([&] { return finished || !guard; }, timeoutMs);
+}
+
+ModelId openAndWait(Studio& studio, const QString& path) {
+  ModelId id = 0;
+  bool failed = false;
+  auto c1 = QObject::connect(&studio, &Studio::fileOpened, [&](ModelId m, const QString&) { id = m; });
+  auto c2 = QObject::connect(&studio, &Studio::openFailed, [&](const QString&, const QString&) { failed = true; });
+  studio.openFiles({path});
+  QTest::qWaitFor([&] { return id != 0 || failed; }, 30000);
+  QObject::disconnect(c1);
+  QObject::disconnect(c2);
+  return id;
+}
+
+RunOutcome runAndWait(Studio& studio, const StageRequest& request, int timeoutMs) {
+  RunOutcome out;
+  StageJob* job = studio.runner().start(request, &out.error);
+  if (!job) return out;
+  out.started = true;
+  bool done = false;
+  auto c = QObject::connect(&studio.runner(), &StageRunner::jobFinished, [&](StageJob* j, bool committed) {
+    if (j != job) return;
+    out.committed = committed;
+    out.result = j->result();
+    done = true;
+  });
+  QTest::qWaitFor([&] { return done; }, timeoutMs);
+  QObject::disconnect(c);
+  return out;
+}
+
+bool sameData(const Data& a, const Data& b, QString* why) {
+  auto fail = [&](const QString& w) {
+    if (why) *why = w;
+    return false;
+  };
+  if (a.kind() != b.kind()) return fail(QStringLiteral("kinds differ"));
+  if (auto sa = a.get<SurfaceMesh>()) {
+    auto sb = b.get<SurfaceMesh>();
+    const TriangleArrays x = toArrays(*sa, false), y = toArrays(*sb, false);
+    if (x.points.size() != y.points.size() || x.triangles != y.triangles) return fail(QStringLiteral("topology differs"));
+    for (std::size_t i = 0; i < x.points.size(); ++i)
+      if (x.points[i] != y.points[i]) return fail(QStringLiteral("point %1 differs").arg(i));
+    return true;
+  }
+  if (auto ta = a.get<TetMesh>()) {
+    auto tb = b.get<TetMesh>();
+    if (ta->tets != tb->tets || ta->regions != tb->regions || ta->faces != tb->faces || ta->faceMarkers != tb->faceMarkers)
+      return fail(QStringLiteral("elements differ"));
+    if (ta->points.size() != tb->points.size()) return fail(QStringLiteral("point counts differ"));
+    for (std::size_t i = 0; i < ta->points.size(); ++i)
+      if (ta->points[i] != tb->points[i]) return fail(QStringLiteral("point %1 differs").arg(i));
+    return true;
+  }
+  if (auto fa = a.get<FaceSelection>()) return fa->faces == b.get<FaceSelection>()->faces || fail(QStringLiteral("selections differ"));
+  return a.identity() == b.identity() || fail(QStringLiteral("not comparable"));
+}
+
+DocumentSnapshot snapshot(const Document& doc) {
+  DocumentSnapshot s;
+  for (const Model& m : doc.models())
+    s.models.push_back({m.id, m.source, m.name, m.filePath, m.color.rgba(), m.visible, m.node, m.data.identity()});
+  s.undoCount = doc.undoStack()->count();
+  s.undoIndex = doc.undoStack()->index();
+  s.runs = doc.provenance().runs().size();
+  s.nodes = doc.provenance().nodes().size();
+  return s;
+}
+
+EchoParamsStage::EchoParamsStage() {
+  info_.id = "test.echo";
+  info_.version = "1.0.0";
+  info_.title = "Echo parameters";
+  info_.category = "Test";
+  info_.help = "Copies its input and reports the parameters it got";
+  info_.inputs = {{"surface", kinds(DataKind::Surface), "Surface", "The surface to copy", false}};
+  info_.outputs = {{"surface", kinds(DataKind::Surface), "Surface", "", false}};
+  info_.params = {
+      ParamSpec::boolean("flag", "Flag", false).withHelp("A yes/no switch"),
+      ParamSpec::integer("count", "Count", 12, 2, 500).withUnit("cells").withHelp("How many cells"),
+      ParamSpec::real("ratio", "Ratio", 0.25, 0.0, 1.0).withHelp("A fraction"),
+      ParamSpec::length("size", "Size", Length{0.015, true}).withHelp("A length"),
+      ParamSpec::choice("mode", "Mode", "a", {{"a", "Mode A", "the first"}, {"b", "Mode B", "the second"}, {"c", "Mode C", ""}}),
+      ParamSpec::string("label", "Label", "none").withHelp("Free text"),
+      ParamSpec::real("expert", "Expert knob", 3.5, -10, 10).asAdvanced().withHelp("Only for experts")};
+}
+
+StageOutput EchoParamsStage::run(const StageInputs& inputs, const ParamSet& p, Progress& progress) const {
+  StageOutput out;
+  out.add("surface", inputs.get("surface"));
+  out.metrics.set("got.flag", p.getBool("flag"));
+  out.metrics.set("got.count", p.getInt("count"));
+  out.metrics.set("got.ratio", p.getReal("ratio"));
+  out.metrics.set("got.size", p.getLength("size"));
+  out.metrics.set("got.mode", p.getString("mode"));
+  out.metrics.set("got.label", p.getString("label"));
+  out.metrics.set("got.expert", p.getReal("expert"));
+  return out;
+}
+
+}  // namespace bimesh::studio::support
