@@ -22,6 +22,9 @@ add_library(bimesh_core SHARED
   src/stage/Pipeline.cpp
   src/quality/Quality.cpp
   src/remesh/MarchingCubes.cpp
+  src/remesh/SignedDistance.cpp
+  src/remesh/SurfaceImprove.cpp
+  src/remesh/Remesh.cpp
   src/io/IoUtil.cpp
   src/io/MeshIO.cpp
   src/io/FormatOff.cpp

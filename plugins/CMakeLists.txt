@@ -1,3 +1,4 @@
 # Stage plugins. Each folder is one Qt plugin, a thin adapter over functions in core/.
 add_subdirectory(quality)
 add_subdirectory(convert)
+add_subdirectory(remesh)

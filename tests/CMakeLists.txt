@@ -3,7 +3,7 @@
 
 find_package(Qt6 REQUIRED COMPONENTS Core)
 
-add_library(bimesh_test_support STATIC support/TestMeshes.cpp)
+add_library(bimesh_test_support STATIC support/TestMeshes.cpp support/TiledSurfaces.cpp)
 target_link_libraries(bimesh_test_support PUBLIC bimesh::core)
 target_include_directories(bimesh_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 if(EXISTS "${BIMESH_SHARED_DATA}/MANIFEST.md")
@@ -33,7 +33,7 @@ add_executable(bimesh_core_tests
   core/ParamTest.cpp core/ProgressTest.cpp core/RunnerTest.cpp core/QualityTest.cpp core/SurfaceMeshTest.cpp
   core/IoRoundTripTest.cpp core/IoBadFileTest.cpp core/PipelineTest.cpp
   core/GeometryBvhTest.cpp core/WindingNumberTest.cpp core/SelfIntersectionTest.cpp core/SurfaceDistanceTest.cpp
-  remesh/MarchingCubesTest.cpp)
+  remesh/MarchingCubesTest.cpp remesh/SignedDistanceTest.cpp remesh/RemeshTest.cpp)
 target_link_libraries(bimesh_core_tests PRIVATE bimesh_test_support GTest::gtest_main bimesh_warnings)
 
 add_executable(bimesh_host_tests plugins/PluginHostTest.cpp cli/CliTest.cpp)

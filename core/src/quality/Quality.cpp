@@ -150,12 +150,23 @@ SurfaceQuality analyzeSurface(const std::vector<Vec3>& P, const std::vector<Tria
   std::vector<char> parity(F.size(), 0);
   for (std::uint32_t f = 0; f < F.size(); ++f) parent[f] = f;
   auto findRoot = [&](std::uint32_t x) {
+    std::uint32_t root = x;
     char p = 0;
-    while (parent[x] != x) {
-      p ^= parity[x];
-      x = parent[x];
+    while (parent[root] != root) {
+      p ^= parity[root];
+      root = parent[root];
     }
-    return std::pair<std::uint32_t, char>(x, p);
+    // Path compression, keeping each node's parity relative to the root.
+    char toRoot = p;
+    while (parent[x] != x) {
+      const std::uint32_t next = parent[x];
+      const char own = parity[x];
+      parent[x] = root;
+      parity[x] = toRoot;
+      toRoot ^= own;
+      x = next;
+    }
+    return std::pair<std::uint32_t, char>(root, p);
   };
   bool orientable = true;
   util::UnionFind vertexSets(P.size());

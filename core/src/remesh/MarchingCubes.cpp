@@ -252,7 +252,7 @@ void triangulate(const std::vector<CubeVertex>& poly, VertexKey centreKey, std::
 struct Patch {
   std::vector<VertexKey> keys;              // distinct vertices
   std::vector<std::vector<int>> polygons;   // indices into keys
-  bool degenerate = false;                  // a polygon collapsed to an edge, or passes a vertex twice
+  bool degenerate = false;                  // a polygon passes a vertex twice
 };
 
 int keyIndex(std::vector<VertexKey>& keys, VertexKey k) {
@@ -278,11 +278,10 @@ Patch patchAround(const ScalarGrid& f, int i, int j, int k) {
             if (loop.empty() || loop.back() != key) loop.push_back(key);
           }
           while (loop.size() > 1 && loop.front() == loop.back()) loop.pop_back();
-          if (loop.size() == 1) {  // shrank to a point: the face is gone
-            keyIndex(p.keys, loop[0]);
+          if (loop.size() <= 2) {  // shrank to a point or an edge: the face is gone (an edge collapse)
+            for (VertexKey key : loop) keyIndex(p.keys, key);
             continue;
           }
-          if (loop.size() == 2) p.degenerate = true;
           std::vector<int> poly;
           for (VertexKey key : loop) {
             const int id = keyIndex(p.keys, key);

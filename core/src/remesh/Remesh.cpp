@@ -1,0 +1,259 @@
+#include <bimesh/core/Error.h>
+#include <bimesh/geometry/SurfaceDistance.h>
+#include <bimesh/geometry/TriangleBvh.h>
+#include <bimesh/quality/Quality.h>
+#include <bimesh/remesh/MarchingCubes.h>
+#include <bimesh/remesh/Remesh.h>
+#include <bimesh/remesh/SignedDistance.h>
+#include <bimesh/remesh/SurfaceImprove.h>
+
+#include <chrono>
+#include <cmath>
+#include <numeric>
+
+namespace bimesh {
+namespace {
+
+class PhaseTimer {
+public:
+  explicit PhaseTimer(Metrics& m) : metrics_(m), start_(std::chrono::steady_clock::now()) {}
+  void lap(const std::string& phase) {
+    const auto now = std::chrono::steady_clock::now();
+    metrics_.set("seconds." + phase, std::chrono::duration<double>(now - start_).count());
+    start_ = now;
+  }
+
+private:
+  Metrics& metrics_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+// Holes of the input as read: the loops of its border edges (edges of one triangle), and the
+// length of the largest. Measured on the welded triangles, so non-manifold spots do not count.
+std::pair<std::size_t, std::size_t> holesOf(const TriangleArrays& a) {
+  std::vector<std::pair<std::int32_t, std::int32_t>> edges;
+  for (const Triangle& t : a.triangles)
+    for (int k = 0; k < 3; ++k) edges.emplace_back(std::min(t[k], t[(k + 1) % 3]), std::max(t[k], t[(k + 1) % 3]));
+  std::sort(edges.begin(), edges.end());
+  std::vector<std::int32_t> parent(a.points.size());
+  std::iota(parent.begin(), parent.end(), 0);
+  auto find = [&](std::int32_t x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  std::vector<std::int32_t> onBorder;
+  for (std::size_t i = 0; i < edges.size();) {
+    std::size_t j = i;
+    while (j < edges.size() && edges[j] == edges[i]) ++j;
+    if (j - i == 1) {
+      parent[find(edges[i].first)] = find(edges[i].second);
+      onBorder.push_back(edges[i].first);
+      onBorder.push_back(edges[i].second);
+    }
+    i = j;
+  }
+  std::sort(onBorder.begin(), onBorder.end());
+  onBorder.erase(std::unique(onBorder.begin(), onBorder.end()), onBorder.end());
+  std::vector<std::size_t> loopSize(a.points.size(), 0);
+  for (std::int32_t v : onBorder) ++loopSize[find(v)];
+  std::size_t loops = 0, largest = 0;
+  for (std::int32_t v : onBorder)
+    if (find(v) == v) {
+      ++loops;
+      largest = std::max(largest, loopSize[v]);
+    }
+  return {loops, largest};
+}
+
+// Connected parts of a triangle soup: a label per triangle, and the number of parts.
+std::pair<std::vector<std::int32_t>, std::int32_t> componentsOf(const TriangleArrays& a) {
+  std::vector<std::int32_t> parent(a.points.size());
+  std::iota(parent.begin(), parent.end(), 0);
+  auto find = [&](std::int32_t x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  for (const Triangle& t : a.triangles) {
+    parent[find(t[1])] = find(t[0]);
+    parent[find(t[2])] = find(t[0]);
+  }
+  std::vector<std::int32_t> label(a.points.size(), -1), faceLabel(a.triangles.size());
+  std::int32_t count = 0;
+  for (std::size_t f = 0; f < a.triangles.size(); ++f) {
+    std::int32_t& l = label[find(a.triangles[f][0])];
+    if (l < 0) l = count++;
+    faceLabel[f] = l;
+  }
+  return {faceLabel, count};
+}
+
+// The triangles whose part passes `keep`, renumbered.
+template <class Keep>
+TriangleArrays selectParts(const TriangleArrays& a, const std::vector<std::int32_t>& part, Keep&& keep) {
+  TriangleArrays out;
+  std::vector<std::int32_t> index(a.points.size(), -1);
+  for (std::size_t f = 0; f < a.triangles.size(); ++f) {
+    if (!keep(part[f])) continue;
+    Triangle u;
+    for (int k = 0; k < 3; ++k) {
+      const std::int32_t v = a.triangles[f][k];
+      if (index[v] < 0) {
+        index[v] = std::int32_t(out.points.size());
+        out.points.push_back(a.points[v]);
+      }
+      u[k] = index[v];
+    }
+    out.triangles.push_back(u);
+  }
+  return out;
+}
+
+// Drops closed parts smaller than a grid cell (they cannot be meshed with good triangles and are
+// below the resolution asked for); with keepLargestOnly, all but the largest part.
+TriangleArrays dropSmallParts(const TriangleArrays& a, double cell, bool keepLargestOnly, std::size_t& dropped) {
+  const auto [part, count] = componentsOf(a);
+  std::vector<double> volume(count, 0.0);
+  std::vector<std::size_t> faces(count, 0);
+  for (std::size_t f = 0; f < a.triangles.size(); ++f) {
+    const Triangle& t = a.triangles[f];
+    volume[part[f]] += a.points[t[0]].dot(a.points[t[1]].cross(a.points[t[2]])) / 6.0;
+    ++faces[part[f]];
+  }
+  const std::int32_t largest = std::int32_t(std::max_element(faces.begin(), faces.end()) - faces.begin());
+  std::vector<char> keep(count, 0);
+  dropped = 0;
+  for (std::int32_t c = 0; c < count; ++c) {
+    keep[c] = keepLargestOnly ? c == largest : std::abs(volume[c]) >= cell * cell * cell;
+    dropped += !keep[c];
+  }
+  return selectParts(a, part, [&](std::int32_t c) { return keep[c] != 0; });
+}
+
+}  // namespace
+
+RemeshResult remeshSurface(const SurfaceMesh& input, const RemeshOptions& o, const Progress& progress) {
+  RemeshResult result;
+  Metrics& metrics = result.metrics;
+  PhaseTimer timer(metrics);
+  if (input.n_faces() == 0) throw InputError("the surface has no triangles");
+  // The halfedge mesh is oriented consistently part by part (as built from the file).
+  const TriangleArrays surface = toArrays(input, false);
+  const BoundingBox box = input.bounds();
+  const double longest = box.size().maxCoeff();
+  if (!(longest > 0)) throw InputError("the surface is flat or a single point");
+  const double h = o.cellSize > 0 ? o.cellSize : longest / std::max(4, o.resolution);
+  if (longest / h > 2048) throw ParamError("the cell size gives " + std::to_string(int(longest / h)) + " cells along the longest side (at most 2048)");
+  const auto [loops, largestLoop] = holesOf(toArrays(input, true));
+  metrics.set("input.triangles", input.n_faces());
+  metrics.set("input.holes", loops);
+  if (loops)
+    result.log.push_back("the input has " + std::to_string(loops) + " holes (largest: " + std::to_string(largestLoop) +
+                         " edges); the winding number closes the small ones");
+
+  // 1. Signed distance on the grid (positive inside).
+  const GridSpec spec = gridAround(box, h, 3);
+  metrics.set("grid.cell", h);
+  metrics.set("grid.nodes", std::vector<std::int64_t>{spec.nodes[0], spec.nodes[1], spec.nodes[2]});
+  SignedDistanceGridReport sdReport;
+  const Progress distanceProgress = progress.subRange(0.02, 0.30);
+  ScalarGrid field = signedDistanceGrid(surface, spec, &distanceProgress, &sdReport);
+  metrics.set("grid.near_nodes", sdReport.nearNodes);
+  timer.lap("distance");
+  progress.throwIfCancelled();
+
+  // 2. The reference surface: marching cubes of the unsnapped field, the most accurate picture
+  //    of the input the grid gives. Smoothed and remeshed vertices stay on it.
+  progress.report(0.30, "reference surface");
+  const TriangleArrays refArrays = marchingCubes(field);
+  if (refArrays.triangles.empty())
+    throw StageFailure("no surface at this resolution: the structure is thinner than a cell (" + std::to_string(h) + "); raise the resolution");
+  const TriangleBvh referenceBvh(refArrays.points, refArrays.triangles);
+  timer.lap("reference");
+
+  // 3. Snapping and marching cubes.
+  progress.report(0.36, "snapping");
+  const Progress snapProgress = progress.subRange(0.36, 0.42);
+  const SnapReport snap = snapToNodes(field, o.delta, &snapProgress);
+  metrics.set("snap.candidates", snap.candidates);
+  metrics.set("snap.snapped", snap.snapped);
+  metrics.set("snap.refused", snap.refused);
+  TriangleArrays mc = marchingCubes(field, &progress);
+  field = {};
+  std::size_t droppedParts = 0;
+  mc = dropSmallParts(mc, h, o.keepLargestOnly, droppedParts);
+  metrics.set("dropped_parts", droppedParts);
+  if (droppedParts && !o.keepLargestOnly)
+    result.log.push_back(std::to_string(droppedParts) + " closed parts smaller than a grid cell were dropped");
+  if (mc.triangles.empty())
+    throw StageFailure("no surface larger than a grid cell (" + std::to_string(h) + "); raise the resolution");
+  SurfaceMesh mesh = buildSurfaceMesh(mc);
+  timer.lap("marching_cubes");
+
+  // 4. The paper's angle-safe normal-based smoothing, within half a cell of the reference.
+  ShapeConstraint shape{&referenceBvh, 0.5 * h, &refArrays};
+  SmoothingOptions smoothing;
+  smoothing.iterations = o.smoothingIterations;
+  const Progress smoothingProgress = progress.subRange(0.45, 0.55);
+  const SmoothingReport sm = smoothNormalBased(mesh, smoothing, shape, &smoothingProgress);
+  metrics.set("smoothing.moves", sm.moves);
+  timer.lap("smoothing");
+
+  // 5. Beyond the paper: isotropic remeshing and angle repair on the reference.
+  if (o.improve) {
+    IsotropicOptions iso;
+    iso.targetEdge = o.targetEdge > 0 ? o.targetEdge : h;
+    iso.iterations = 4;
+    const Progress remeshProgress = progress.subRange(0.55, 0.80);
+    remeshIsotropic(mesh, iso, shape, &remeshProgress);
+    improveByFlips(mesh);
+    AngleRepairOptions repair;
+    repair.minAngle = o.minAngle;
+    repair.maxAngle = o.maxAngle;
+    const Progress repairProgress = progress.subRange(0.80, 0.95);
+    const AngleRepairReport rr = repairAngles(mesh, repair, shape, &repairProgress);
+    metrics.set("repair.bad_before", rr.badBefore);
+    metrics.set("repair.bad_after", rr.badAfter);
+    // Reach the input's sub-cell features (spikes, sharp rims) within 3/4 cell where the angle
+    // bounds allow it.
+    const std::vector<Vec3> samples = sampleSurface(surface, 100000, 7);
+    const TriangleBvh inputBvh(surface.points, surface.triangles);
+    const FitReport fit = fitToPoints(mesh, samples, inputBvh, 0.75 * h, repair, &progress);
+    metrics.set("fit.far_before", fit.farBefore);
+    metrics.set("fit.far_after", fit.farAfter);
+    timer.lap("improvement");
+  }
+  mesh.garbage_collection();
+
+  // 6. Check and measure.
+  TriangleArrays out = toArrays(mesh, false);
+  SurfaceQuality q = analyzeSurface(out.points, out.triangles);
+  if (!q.closed || !q.manifold || !q.consistentlyOriented)
+    throw StageFailure("internal error: the remeshed surface is not a closed oriented manifold (" +
+                       std::to_string(q.boundaryEdges) + " border edges, " + std::to_string(q.nonManifoldEdges) +
+                       " non-manifold edges)");
+  if (q.volume < 0) {  // the winding number's inside was the other side: turn it around
+    for (Triangle& t : out.triangles) std::swap(t[1], t[2]);
+    mesh = buildSurfaceMesh(out);
+    q = analyzeSurface(out.points, out.triangles);
+  }
+  addSurfaceMetrics(metrics, q, true);
+  if (o.measure) {
+    progress.report(0.96, "measuring against the input");
+    const SurfaceDistanceResult d = surfaceDistance(out, surface, 50000, 1);
+    metrics.set("hausdorff", d.hausdorff);
+    metrics.set("hausdorff_cells", d.hausdorff / h);
+    metrics.set("hausdorff_output_to_input", d.maxAtoB);
+    metrics.set("hausdorff_input_to_output", d.maxBtoA);
+    metrics.set("mean_distance", d.mean);
+    if (d.maxBtoA > h)
+      result.log.push_back("parts of the input thinner than a grid cell were lost: the input is up to " +
+                           std::to_string(d.maxBtoA / h) + " cells from the result; raise the resolution to keep them");
+    const SurfaceQuality in = analyzeSurface(surface.points, surface.triangles);
+    if (in.closed && std::abs(in.volume) > 0) metrics.set("volume_ratio", q.volume / std::abs(in.volume));
+  }
+  timer.lap("measure");
+  result.mesh = std::move(mesh);
+  return result;
+}
+
+}  // namespace bimesh

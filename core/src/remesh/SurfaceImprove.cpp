@@ -1,0 +1,835 @@
+#include <bimesh/geometry/TriangleBvh.h>
+#include <bimesh/quality/Quality.h>
+#include <bimesh/remesh/SurfaceImprove.h>
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace bimesh {
+namespace {
+
+using VH = SurfaceMesh::VertexHandle;
+using FH = SurfaceMesh::FaceHandle;
+using EH = SurfaceMesh::EdgeHandle;
+using HH = SurfaceMesh::HalfedgeHandle;
+
+constexpr double kDeg = 180.0 / M_PI;
+
+double minAngleOf(const Vec3& a, const Vec3& b, const Vec3& c) {
+  const auto t = triangleAngles(a, b, c);
+  return std::min({t[0], t[1], t[2]});
+}
+
+Vec3 normalOf(const Vec3& a, const Vec3& b, const Vec3& c) {
+  const Vec3 n = (b - a).cross(c - a);
+  const double len = n.norm();
+  return len > 0 ? Vec3(n / len) : Vec3::Zero();
+}
+
+Vec3 faceNormal(const SurfaceMesh& m, FH f) {
+  auto it = m.cfv_begin(f);
+  const Vec3 a = m.position(*it), b = m.position(*++it), c = m.position(*++it);
+  return normalOf(a, b, c);
+}
+
+std::array<VH, 3> faceVertices(const SurfaceMesh& m, FH f) {
+  auto it = m.cfv_begin(f);
+  std::array<VH, 3> v;
+  v[0] = *it;
+  v[1] = *++it;
+  v[2] = *++it;
+  return v;
+}
+
+// Quality of one triangle against the bounds: >= 1 when both hold, lower the worse it is.
+struct AngleScore {
+  double minAngle, maxAngle;
+  double operator()(const Vec3& a, const Vec3& b, const Vec3& c) const {
+    const auto t = triangleAngles(a, b, c);
+    const double lo = std::min({t[0], t[1], t[2]}), hi = std::max({t[0], t[1], t[2]});
+    return std::min(lo / minAngle, (180.0 - hi) / (180.0 - maxAngle));
+  }
+};
+
+Vec3 vertexNormal(const SurfaceMesh& m, VH v) {
+  Vec3 n = Vec3::Zero();
+  for (FH f : m.vf_range(v)) {
+    auto fv = faceVertices(m, f);
+    n += (m.position(fv[1]) - m.position(fv[0])).cross(m.position(fv[2]) - m.position(fv[0]));
+  }
+  const double len = n.norm();
+  return len > 0 ? Vec3(n / len) : Vec3::Zero();
+}
+
+Vec3 edgeNormal(const SurfaceMesh& m, EH e) {
+  Vec3 n = Vec3::Zero();
+  for (int side = 0; side < 2; ++side) {
+    const FH f = m.face_handle(m.halfedge_handle(e, side));
+    if (f.is_valid()) n += faceNormal(m, f);
+  }
+  const double len = n.norm();
+  return len > 0 ? Vec3(n / len) : n;
+}
+
+class Shape {
+public:
+  explicit Shape(const ShapeConstraint& c) : c_(c) {}
+  bool constrained() const { return c_.reference != nullptr; }
+  Vec3 project(const Vec3& p) const { return c_.reference ? c_.reference->closest(p).point : p; }
+  // The nearest reference point on a triangle facing like `normal`: where two sheets of the
+  // reference come close (a thin wall), a vertex must not jump to the other sheet.
+  Vec3 project(const Vec3& p, const Vec3& normal) const {
+    if (!c_.reference) return p;
+    const TriangleBvh::ClosestHit hit = c_.reference->closest(p);
+    if (hit.triangle < 0 || normal.isZero() || !c_.referenceMesh) return hit.point;
+    const auto& P = c_.referenceMesh->points;
+    const auto& T = c_.referenceMesh->triangles;
+    auto facing = [&](std::int32_t t) { return normalOf(P[T[t][0]], P[T[t][1]], P[T[t][2]]).dot(normal) > 0.3; };
+    if (facing(hit.triangle)) return hit.point;
+    const double r = 2.0 * std::sqrt(hit.distanceSquared) + 1e-12;
+    BoundingBox box;
+    box.extend(p - Vec3::Constant(r));
+    box.extend(p + Vec3::Constant(r));
+    double best = 1e300;
+    Vec3 bestPoint = hit.point;
+    c_.reference->forEachInBox(box, [&](std::int32_t t) {
+      if (!facing(t)) return;
+      const Vec3 q = closestPointOnTriangle(p, P[T[t][0]], P[T[t][1]], P[T[t][2]]);
+      const double d = (q - p).squaredNorm();
+      if (d < best) {
+        best = d;
+        bestPoint = q;
+      }
+    });
+    return best < 1e300 ? bestPoint : hit.point;
+  }
+  bool allows(const Vec3& p) const {
+    if (!c_.reference || c_.maxDistance <= 0) return true;
+    return c_.reference->closest(p, c_.maxDistance * c_.maxDistance).triangle >= 0;
+  }
+
+private:
+  ShapeConstraint c_;
+};
+
+// Greedy colouring of the vertices so that no two neighbours share a colour (deterministic).
+std::vector<std::vector<VH>> colourClasses(const SurfaceMesh& m) {
+  std::vector<int> colour(m.n_vertices(), -1);
+  std::vector<std::vector<VH>> classes;
+  std::vector<char> taken;
+  for (VH v : m.vertices()) {
+    taken.assign(classes.size() + 1, 0);
+    for (VH w : m.vv_range(v))
+      if (colour[w.idx()] >= 0) taken[colour[w.idx()]] = 1;
+    int c = 0;
+    while (taken[c]) ++c;
+    colour[v.idx()] = c;
+    if (c == int(classes.size())) classes.emplace_back();
+    classes[c].push_back(v);
+  }
+  return classes;
+}
+
+// The ring of v in order, and the two neighbours of each ring vertex within the ring.
+std::vector<VH> ring(const SurfaceMesh& m, VH v) {
+  std::vector<VH> r;
+  for (HH h : m.voh_ccw_range(v)) r.push_back(m.to_vertex_handle(h));
+  return r;
+}
+
+// The paper's validity test for moving v to q: at every ring vertex, q projects into the wedge
+// between its two ring edges. Also no face of the fan may turn over against the fan normal.
+bool fanStaysValid(const SurfaceMesh& m, VH v, const Vec3& q, const Vec3& fanNormal) {
+  const std::vector<VH> r = ring(m, v);
+  const std::size_t n = r.size();
+  if (n < 3 || m.is_boundary(v)) return false;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3 vi = m.position(r[i]);
+    const Vec3 e1 = m.position(r[(i + n - 1) % n]) - vi, e2 = m.position(r[(i + 1) % n]) - vi;
+    const Vec3 d = q - vi;
+    // Solve d_plane = a e1 + b e2 in the plane of the wedge (least squares).
+    const double g11 = e1.dot(e1), g12 = e1.dot(e2), g22 = e2.dot(e2), det = g11 * g22 - g12 * g12;
+    if (det <= 1e-300) return false;
+    const double r1 = e1.dot(d), r2 = e2.dot(d);
+    const double a = (g22 * r1 - g12 * r2) / det, b = (g11 * r2 - g12 * r1) / det;
+    if (a <= 0 || b <= 0) return false;
+    // Face (q, r[i], r[i+1]) must face the same way as the fan.
+    if (normalOf(q, vi, m.position(r[(i + 1) % n])).dot(fanNormal) <= 0.1) return false;
+  }
+  return true;
+}
+
+double fanMinAngle(const SurfaceMesh& m, VH v, const Vec3& q) {
+  const std::vector<VH> r = ring(m, v);
+  double lo = 180;
+  for (std::size_t i = 0; i < r.size(); ++i) lo = std::min(lo, minAngleOf(q, m.position(r[i]), m.position(r[(i + 1) % r.size()])));
+  return lo;
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+
+SmoothingReport smoothNormalBased(SurfaceMesh& mesh, const SmoothingOptions& options, const ShapeConstraint& constraint,
+                                  const Progress* progress) {
+  SmoothingReport report;
+  const Shape shape(constraint);
+  const auto classes = colourClasses(mesh);
+  const double cosFeature = std::cos(options.featureAngle / kDeg);
+  std::vector<Vec3> faceN(mesh.n_faces()), filtered(mesh.n_faces());
+  std::vector<double> faceA(mesh.n_faces());
+  std::vector<char> moved(mesh.n_vertices()), refused(mesh.n_vertices());
+  for (int it = 0; it < options.iterations; ++it) {
+    if (progress) {
+      progress->throwIfCancelled();
+      progress->report(double(it) / options.iterations);
+    }
+    tbb::parallel_for(std::size_t(0), mesh.n_faces(), [&](std::size_t i) {
+      const FH f = mesh.face_handle(int(i));
+      auto v = faceVertices(mesh, f);
+      const Vec3 c = (mesh.position(v[1]) - mesh.position(v[0])).cross(mesh.position(v[2]) - mesh.position(v[0]));
+      faceA[i] = 0.5 * c.norm();
+      faceN[i] = faceA[i] > 0 ? Vec3(c / (2 * faceA[i])) : Vec3::Zero();
+    });
+    // Feature-preserving average of each face normal with its edge neighbours.
+    tbb::parallel_for(std::size_t(0), mesh.n_faces(), [&](std::size_t i) {
+      const FH f = mesh.face_handle(int(i));
+      Vec3 sum = faceA[i] * faceN[i];
+      for (FH g : mesh.ff_range(f))
+        if (faceN[i].dot(faceN[g.idx()]) >= cosFeature) sum += faceA[g.idx()] * faceN[g.idx()];
+      const double len = sum.norm();
+      filtered[i] = len > 0 ? Vec3(sum / len) : faceN[i];
+    });
+    std::fill(moved.begin(), moved.end(), 0);
+    std::fill(refused.begin(), refused.end(), 0);
+    for (const auto& cls : classes) {
+      tbb::parallel_for(std::size_t(0), cls.size(), [&](std::size_t k) {
+        const VH v = cls[k];
+        if (mesh.is_boundary(v)) return;
+        const Vec3 p = mesh.position(v);
+        Vec3 normalMove = Vec3::Zero(), fanNormal = Vec3::Zero(), centroid = Vec3::Zero();
+        int faces = 0, ringSize = 0;
+        for (FH f : mesh.vf_range(v)) {
+          auto fv = faceVertices(mesh, f);
+          const Vec3 c = (mesh.position(fv[0]) + mesh.position(fv[1]) + mesh.position(fv[2])) / 3.0;
+          const Vec3& m = filtered[f.idx()];
+          normalMove += m * m.dot(c - p);
+          fanNormal += faceA[f.idx()] * m;
+          ++faces;
+        }
+        for (VH w : mesh.vv_range(v)) {
+          centroid += mesh.position(w);
+          ++ringSize;
+        }
+        if (faces == 0 || ringSize == 0) return;
+        fanNormal.normalize();
+        normalMove /= faces;
+        const Vec3 lap = centroid / ringSize - p;
+        const Vec3 move = normalMove + options.tangentialWeight * (lap - fanNormal * fanNormal.dot(lap));
+        const Vec3 oldNormal = vertexNormal(mesh, v);
+        const double before = options.keepAngles ? fanMinAngle(mesh, v, p) : 0;
+        for (double step : {1.0, 0.5, 0.25}) {
+          const Vec3 q = p + step * move;
+          if (!fanStaysValid(mesh, v, q, oldNormal)) continue;
+          if (options.keepAngles && fanMinAngle(mesh, v, q) < before) continue;
+          if (!shape.allows(q)) continue;
+          mesh.set_point(v, SurfaceMesh::toPoint(q));
+          moved[v.idx()] = 1;
+          return;
+        }
+        refused[v.idx()] = 1;
+      });
+    }
+    for (std::size_t i = 0; i < moved.size(); ++i) {
+      report.moves += moved[i];
+      report.refused += refused[i];
+    }
+  }
+  return report;
+}
+
+// ---------------------------------------------------------------------------------------------
+
+namespace {
+
+// Sharp edges (creases): the normals of the two faces differ by more than the feature angle.
+// Remeshing keeps them: no flips across them, collapses only along them, and vertices on a
+// crease line slide along it; crease corners stay put.
+class Creases {
+public:
+  explicit Creases(double angle) : cosAngle_(std::cos(angle / kDeg)) {}
+  void mark(const SurfaceMesh& m) {
+    sharp_.assign(m.n_edges(), 0);
+    for (EH e : m.edges()) {
+      if (m.is_boundary(e)) {
+        sharp_[e.idx()] = 1;
+        continue;
+      }
+      const Vec3 a = faceNormal(m, m.face_handle(m.halfedge_handle(e, 0)));
+      const Vec3 b = faceNormal(m, m.face_handle(m.halfedge_handle(e, 1)));
+      sharp_[e.idx()] = a.dot(b) < cosAngle_;
+    }
+  }
+  bool sharp(EH e) const { return std::size_t(e.idx()) < sharp_.size() && sharp_[e.idx()]; }
+  void set(EH e, bool value) {
+    if (std::size_t(e.idx()) >= sharp_.size()) sharp_.resize(e.idx() + 1, 0);
+    sharp_[e.idx()] = value;
+  }
+  int degree(const SurfaceMesh& m, VH v) const {
+    int d = 0;
+    for (EH e : m.ve_range(v)) d += sharp(e);
+    return d;
+  }
+  // The two crease neighbours of a vertex on a crease line.
+  std::pair<VH, VH> lineNeighbours(const SurfaceMesh& m, VH v) const {
+    VH a, b;
+    for (HH h : m.voh_range(v)) {
+      if (!sharp(m.edge_handle(h))) continue;
+      (a.is_valid() ? b : a) = m.to_vertex_handle(h);
+    }
+    return {a, b};
+  }
+
+private:
+  double cosAngle_;
+  std::vector<char> sharp_;
+};
+
+struct EdgeFlipCheck {
+  VH a, b, c, d;  // edge ab, opposite vertices c (left face) and d (right face)
+};
+
+bool flipGeometry(const SurfaceMesh& m, EH e, EdgeFlipCheck& g) {
+  if (m.is_boundary(e)) return false;
+  const HH h = m.halfedge_handle(e, 0), o = m.halfedge_handle(e, 1);
+  g.a = m.from_vertex_handle(h);
+  g.b = m.to_vertex_handle(h);
+  g.c = m.to_vertex_handle(m.next_halfedge_handle(h));
+  g.d = m.to_vertex_handle(m.next_halfedge_handle(o));
+  return true;
+}
+
+// Flip the edge when the two new triangles are better by `score`, the shape barely changes and
+// nothing folds. Returns true when flipped.
+template <class Score>
+bool tryFlip(SurfaceMesh& m, EH e, double maxDihedral, const Score& score) {
+  EdgeFlipCheck g;
+  if (!flipGeometry(m, e, g) || !m.is_flip_ok(e)) return false;
+  const Vec3 a = m.position(g.a), b = m.position(g.b), c = m.position(g.c), d = m.position(g.d);
+  const Vec3 n1 = normalOf(a, b, c), n2 = normalOf(b, a, d);
+  if (n1.dot(n2) < std::cos(maxDihedral / kDeg)) return false;  // a crease: flipping moves the surface
+  const Vec3 m1 = normalOf(c, d, b), m2 = normalOf(d, c, a);  // the new faces (c d b) and (d c a)
+  const Vec3 avg = (n1 + n2).normalized();
+  if (m1.dot(avg) < 0.5 || m2.dot(avg) < 0.5) return false;
+  const double before = std::min(score(a, b, c), score(b, a, d));
+  const double after = std::min(score(c, d, b), score(d, c, a));
+  if (after <= before + 1e-9) return false;
+  m.flip(e);
+  return true;
+}
+
+struct MinAngleScore {
+  double operator()(const Vec3& a, const Vec3& b, const Vec3& c) const { return minAngleOf(a, b, c); }
+};
+
+// Whether collapsing h (from -> to) respects the creases: a smooth vertex may go anywhere, a
+// vertex on a crease line only along it, a crease corner never.
+bool collapseKeepsCreases(const SurfaceMesh& m, HH h, const Creases& creases) {
+  const VH from = m.from_vertex_handle(h), to = m.to_vertex_handle(h);
+  const int df = creases.degree(m, from);
+  if (df == 0) return true;
+  if (df != 2 || !creases.sharp(m.edge_handle(h))) return false;
+  return creases.degree(m, to) >= 1;
+}
+
+// Collapse halfedge h (from -> to): allowed if topologically fine, no face of the merged star
+// turns over or rotates much, and `accept(worst score after)` agrees.
+template <class Score, class Accept>
+bool tryCollapse(SurfaceMesh& m, HH h, const Creases& creases, const Score& score, const Accept& accept) {
+  if (!m.is_collapse_ok(h) || !collapseKeepsCreases(m, h, creases)) return false;
+  const VH from = m.from_vertex_handle(h), to = m.to_vertex_handle(h);
+  if (m.is_boundary(from) || m.is_boundary(to)) return false;
+  const Vec3 target = m.position(to);
+  const FH left = m.face_handle(h), right = m.face_handle(m.opposite_halfedge_handle(h));
+  double worst = 1e300;
+  for (FH f : m.vf_range(from)) {
+    if (f == left || f == right) continue;
+    auto fv = faceVertices(m, f);
+    Vec3 p[3];
+    for (int k = 0; k < 3; ++k) p[k] = fv[k] == from ? target : m.position(fv[k]);
+    const Vec3 fn = normalOf(p[0], p[1], p[2]);
+    if (fn.dot(faceNormal(m, f)) < 0.5) return false;
+    worst = std::min(worst, score(p[0], p[1], p[2]));
+  }
+  if (!accept(worst)) return false;
+  m.collapse(h);
+  return true;
+}
+
+double edgeLength(const SurfaceMesh& m, EH e) {
+  const HH h = m.halfedge_handle(e, 0);
+  return (m.position(m.to_vertex_handle(h)) - m.position(m.from_vertex_handle(h))).norm();
+}
+
+// Splits edge e at its projected midpoint; the halves of a crease edge stay creases.
+VH splitEdge(SurfaceMesh& m, EH e, const Shape& shape, Creases& creases) {
+  const HH h = m.halfedge_handle(e, 0);
+  const VH a = m.from_vertex_handle(h), b = m.to_vertex_handle(h);
+  const bool sharp = creases.sharp(e);
+  const Vec3 mid = 0.5 * (m.position(a) + m.position(b));
+  const VH v = m.add_vertex(SurfaceMesh::toPoint(shape.project(mid, edgeNormal(m, e))));
+  m.split_edge(e, v);
+  for (HH out : m.voh_range(v)) {
+    const VH w = m.to_vertex_handle(out);
+    creases.set(m.edge_handle(out), sharp && (w == a || w == b));
+  }
+  return v;
+}
+
+}  // namespace
+
+std::size_t improveByFlips(SurfaceMesh& mesh, double maxDihedralChange) {
+  std::size_t flips = 0;
+  const MinAngleScore score;
+  for (int pass = 0; pass < 20; ++pass) {
+    std::size_t now = 0;
+    for (EH e : mesh.edges())
+      if (tryFlip(mesh, e, maxDihedralChange, score)) ++now;
+    flips += now;
+    if (now == 0) break;
+  }
+  return flips;
+}
+
+// ---------------------------------------------------------------------------------------------
+
+namespace {
+
+// Tangential relaxation of one vertex: smooth vertices towards the area-weighted centroid in the
+// tangent plane, crease-line vertices towards the middle of their two crease neighbours; back
+// onto the reference, and only if the fan stays valid.
+void relaxVertex(SurfaceMesh& mesh, VH v, const Shape& shape, const Creases& creases) {
+  if (mesh.is_boundary(v)) return;
+  const int degree = creases.degree(mesh, v);
+  if (degree == 1 || degree > 2) return;  // a corner
+  const Vec3 p = mesh.position(v);
+  const Vec3 n = vertexNormal(mesh, v);
+  Vec3 target;
+  if (degree == 2) {
+    const auto [a, b] = creases.lineNeighbours(mesh, v);
+    target = 0.5 * p + 0.25 * (mesh.position(a) + mesh.position(b));
+  } else {
+    Vec3 centroid = Vec3::Zero();
+    double weight = 0;
+    for (FH f : mesh.vf_range(v)) {
+      auto fv = faceVertices(mesh, f);
+      const Vec3 a = mesh.position(fv[0]), b = mesh.position(fv[1]), c = mesh.position(fv[2]);
+      const double area = 0.5 * (b - a).cross(c - a).norm();
+      centroid += area * (a + b + c) / 3.0;
+      weight += area;
+    }
+    if (weight <= 0) return;
+    target = centroid / weight;
+    target -= n * n.dot(target - p);
+  }
+  target = shape.project(target, n);
+  if (fanStaysValid(mesh, v, target, n)) mesh.set_point(v, SurfaceMesh::toPoint(target));
+}
+
+}  // namespace
+
+void remeshIsotropic(SurfaceMesh& mesh, const IsotropicOptions& options, const ShapeConstraint& constraint,
+                     const Progress* progress) {
+  const Shape shape(constraint);
+  const double L = options.targetEdge, high = 4.0 / 3.0 * L, low = 4.0 / 5.0 * L;
+  const MinAngleScore minAngle;
+  Creases creases(options.featureAngle);
+  for (int it = 0; it < options.iterations; ++it) {
+    if (progress) {
+      progress->throwIfCancelled();
+      progress->report(double(it) / options.iterations);
+    }
+    creases.mark(mesh);
+    // Split long edges at their (projected) midpoints.
+    for (int pass = 0; pass < 10; ++pass) {
+      std::vector<EH> longEdges;
+      for (EH e : mesh.edges())
+        if (edgeLength(mesh, e) > high) longEdges.push_back(e);
+      if (longEdges.empty()) break;
+      for (EH e : longEdges) splitEdge(mesh, e, shape, creases);
+    }
+    // Collapse short edges when no long edge results.
+    for (EH e : mesh.edges()) {
+      if (mesh.status(e).deleted() || edgeLength(mesh, e) >= low) continue;
+      for (int side = 0; side < 2; ++side) {
+        const HH h = mesh.halfedge_handle(e, side);
+        const VH from = mesh.from_vertex_handle(h), to = mesh.to_vertex_handle(h);
+        bool makesLong = false;
+        for (VH w : mesh.vv_range(from))
+          if ((mesh.position(w) - mesh.position(to)).norm() > high) makesLong = true;
+        if (makesLong) continue;
+        if (tryCollapse(mesh, h, creases, minAngle, [](double worst) { return worst > 5.0; })) break;
+      }
+    }
+    mesh.garbage_collection();
+    creases.mark(mesh);
+    // Flip towards valence 6 (where the angles do not suffer), never across a crease.
+    for (EH e : mesh.edges()) {
+      EdgeFlipCheck g;
+      if (creases.sharp(e) || !flipGeometry(mesh, e, g) || !mesh.is_flip_ok(e)) continue;
+      auto dev = [](int valence) { return (valence - 6) * (valence - 6); };
+      const int va = int(mesh.valence(g.a)), vb = int(mesh.valence(g.b)), vc = int(mesh.valence(g.c)), vd = int(mesh.valence(g.d));
+      const int before = dev(va) + dev(vb) + dev(vc) + dev(vd);
+      const int after = dev(va - 1) + dev(vb - 1) + dev(vc + 1) + dev(vd + 1);
+      if (after >= before) continue;
+      const Vec3 a = mesh.position(g.a), b = mesh.position(g.b), c = mesh.position(g.c), d = mesh.position(g.d);
+      if (normalOf(a, b, c).dot(normalOf(b, a, d)) < std::cos(20.0 / kDeg)) continue;
+      const double oldMin = std::min(minAngleOf(a, b, c), minAngleOf(b, a, d));
+      const double newMin = std::min(minAngleOf(c, d, b), minAngleOf(d, c, a));
+      if (newMin < std::min(oldMin, 30.0)) continue;
+      mesh.flip(e);
+    }
+    const auto classes = colourClasses(mesh);
+    for (const auto& cls : classes)
+      tbb::parallel_for(std::size_t(0), cls.size(), [&](std::size_t k) { relaxVertex(mesh, cls[k], shape, creases); });
+  }
+  mesh.garbage_collection();
+}
+
+// ---------------------------------------------------------------------------------------------
+
+namespace {
+
+// Moves v to where the worst score of its star is best: in its tangent plane (a smooth vertex)
+// or along its crease line, by pattern search from the current point and the ring centroid,
+// projected onto the shape. Crease corners do not move.
+template <class Score>
+bool relocate(SurfaceMesh& m, VH v, const Score& score, const Shape& shape, const Creases& creases) {
+  if (m.is_boundary(v)) return false;
+  const int degree = creases.degree(m, v);
+  if (degree == 1 || degree > 2) return false;
+  const std::vector<VH> r = ring(m, v);
+  const std::size_t n = r.size();
+  auto worst = [&](const Vec3& q) {
+    double w = 1e300;
+    for (std::size_t i = 0; i < n; ++i) w = std::min(w, score(q, m.position(r[i]), m.position(r[(i + 1) % n])));
+    return w;
+  };
+  const Vec3 p = m.position(v);
+  const Vec3 normal = vertexNormal(m, v);
+  std::vector<Vec3> directions;
+  if (degree == 2) {
+    const auto [a, b] = creases.lineNeighbours(m, v);
+    const Vec3 line = (m.position(b) - m.position(a)).normalized();
+    directions = {line, -line};
+  } else {
+    const Vec3 u = normal.unitOrthogonal(), w = normal.cross(u);
+    for (int k = 0; k < 8; ++k) directions.push_back(std::cos(k * M_PI / 4) * u + std::sin(k * M_PI / 4) * w);
+  }
+  double size = 0;
+  Vec3 centroid = Vec3::Zero();
+  for (VH x : r) {
+    size += (m.position(x) - p).norm();
+    centroid += m.position(x);
+  }
+  size /= double(n);
+  centroid /= double(n);
+  Vec3 best = p;
+  double bestScore = worst(p);
+  const double start = bestScore;
+  auto consider = [&](Vec3 q) {
+    q = shape.project(q, normal);
+    if (!fanStaysValid(m, v, q, normal)) return false;
+    const double s = worst(q);
+    if (s > bestScore + 1e-12) {
+      best = q;
+      bestScore = s;
+      return true;
+    }
+    return false;
+  };
+  if (degree == 0) consider(centroid - normal * normal.dot(centroid - p));
+  for (double step = 0.25 * size; step > 0.01 * size; step *= 0.5) {
+    bool improved = true;
+    for (int rounds = 0; improved && rounds < 8; ++rounds) {
+      improved = false;
+      for (const Vec3& d : directions)
+        if (consider(best + step * d)) improved = true;
+    }
+  }
+  if (bestScore <= start + 1e-9) return false;
+  m.set_point(v, SurfaceMesh::toPoint(best));
+  return true;
+}
+
+}  // namespace
+
+AngleRepairReport repairAngles(SurfaceMesh& mesh, const AngleRepairOptions& options, const ShapeConstraint& constraint,
+                               const Progress* progress) {
+  AngleRepairReport report;
+  const Shape shape(constraint);
+  const AngleScore score{options.minAngle, options.maxAngle};
+  Creases creases(options.featureAngle);
+  auto faceScore = [&](FH f) {
+    auto v = faceVertices(mesh, f);
+    return score(mesh.position(v[0]), mesh.position(v[1]), mesh.position(v[2]));
+  };
+  auto countBad = [&]() {
+    std::size_t bad = 0;
+    for (FH f : mesh.faces()) bad += faceScore(f) < 1.0;
+    return bad;
+  };
+  report.badBefore = countBad();
+  std::size_t previous = report.badBefore;
+  for (int pass = 0; pass < options.maxPasses && previous > 0; ++pass) {
+    if (progress) {
+      progress->throwIfCancelled();
+      progress->report(double(pass) / options.maxPasses, "repairing angles");
+    }
+    ++report.passes;
+    creases.mark(mesh);
+    std::vector<FH> bad;
+    for (FH f : mesh.faces())
+      if (faceScore(f) < 1.0) bad.push_back(f);
+    for (FH f : bad) {
+      if (mesh.status(f).deleted() || faceScore(f) >= 1.0) continue;
+      // 1. Flip one of its edges (not a crease).
+      bool done = false;
+      for (HH h : mesh.fh_range(f)) {
+        const EH e = mesh.edge_handle(h);
+        if (!creases.sharp(e) && tryFlip(mesh, e, 25.0, score)) {
+          ++report.flips;
+          done = true;
+          break;
+        }
+      }
+      if (done) continue;
+      // 2. Move one of its vertices.
+      for (VH v : faceVertices(mesh, f)) {
+        if (relocate(mesh, v, score, shape, creases)) {
+          ++report.moves;
+          done = true;
+          break;
+        }
+      }
+      if (done && faceScore(f) >= 1.0) continue;
+      // 3. Collapse its shortest edge, or 4. split its longest one.
+      HH shortest, longest;
+      double lo = 1e300, hi = 0;
+      for (HH h : mesh.fh_range(f)) {
+        const double len = (mesh.position(mesh.to_vertex_handle(h)) - mesh.position(mesh.from_vertex_handle(h))).norm();
+        if (len < lo) {
+          lo = len;
+          shortest = h;
+        }
+        if (len > hi) {
+          hi = len;
+          longest = h;
+        }
+      }
+      const double current = faceScore(f);
+      bool collapsed = false;
+      for (HH h : {shortest, mesh.opposite_halfedge_handle(shortest)}) {
+        if (tryCollapse(mesh, h, creases, score, [&](double worst) { return worst > current + 1e-9; })) {
+          ++report.collapses;
+          collapsed = true;
+          break;
+        }
+      }
+      if (collapsed) continue;
+      const auto fv = faceVertices(mesh, f);
+      const auto t = triangleAngles(mesh.position(fv[0]), mesh.position(fv[1]), mesh.position(fv[2]));
+      if (std::max({t[0], t[1], t[2]}) > options.maxAngle && !mesh.is_boundary(mesh.edge_handle(longest))) {
+        // Split it, keep the split only if the new star is better than the two old faces.
+        const FH other = mesh.face_handle(mesh.opposite_halfedge_handle(longest));
+        const double before = std::min(current, faceScore(other));
+        const VH a = mesh.from_vertex_handle(longest);
+        const VH nv = splitEdge(mesh, mesh.edge_handle(longest), shape, creases);
+        relocate(mesh, nv, score, shape, creases);
+        double after = 1e300;
+        for (FH g : mesh.vf_range(nv)) after = std::min(after, faceScore(g));
+        if (after > before + 1e-9) {
+          ++report.splits;
+        } else {
+          const HH back = mesh.find_halfedge(nv, a);
+          if (back.is_valid() && mesh.is_collapse_ok(back)) mesh.collapse(back);
+        }
+      }
+    }
+    mesh.garbage_collection();
+    const std::size_t now = countBad();
+    if (now >= previous && pass > 2) {
+      previous = now;
+      break;
+    }
+    previous = now;
+  }
+  report.badAfter = countBad();
+  return report;
+}
+
+// ---------------------------------------------------------------------------------------------
+
+FitReport fitToPoints(SurfaceMesh& mesh, const std::vector<Vec3>& points, const TriangleBvh& input, double tolerance,
+                      const AngleRepairOptions& bounds, const Progress* progress) {
+  FitReport report;
+  const AngleScore score{bounds.minAngle, bounds.maxAngle};
+  auto starScore = [&](VH v) {
+    double w = 1e300;
+    for (FH f : mesh.vf_range(v)) {
+      auto fv = faceVertices(mesh, f);
+      w = std::min(w, score(mesh.position(fv[0]), mesh.position(fv[1]), mesh.position(fv[2])));
+    }
+    return w;
+  };
+  const double tol2 = tolerance * tolerance;
+  // The star of v stays near the input: its face centres and edge midpoints within tolerance.
+  auto starNearInput = [&](VH v) {
+    for (FH f : mesh.vf_range(v)) {
+      auto fv = faceVertices(mesh, f);
+      const Vec3 a = mesh.position(fv[0]), b = mesh.position(fv[1]), c = mesh.position(fv[2]);
+      for (const Vec3& p : {Vec3((a + b + c) / 3.0), Vec3(0.5 * (a + b)), Vec3(0.5 * (b + c)), Vec3(0.5 * (c + a))})
+        if (input.closest(p, tol2).triangle < 0) return false;
+    }
+    return true;
+  };
+  for (int pass = 0; pass < 12; ++pass) {
+    if (progress) progress->throwIfCancelled();
+    mesh.garbage_collection();
+    const TriangleArrays arrays = toArrays(mesh, false);
+    const TriangleBvh bvh(arrays.points, arrays.triangles);
+    std::vector<TriangleBvh::ClosestHit> hits(points.size());
+    tbb::parallel_for(std::size_t(0), points.size(), [&](std::size_t i) { hits[i] = bvh.closest(points[i]); });
+    std::vector<std::pair<double, std::size_t>> far;
+    for (std::size_t i = 0; i < points.size(); ++i)
+      if (hits[i].distanceSquared > tol2) far.emplace_back(-hits[i].distanceSquared, i);
+    if (pass == 0) report.farBefore = far.size();
+    report.farAfter = far.size();
+    if (far.empty()) break;
+    std::sort(far.begin(), far.end());  // farthest first
+    // The points near each triangle, to judge a move by all of them, not only the far one.
+    std::vector<std::vector<std::uint32_t>> nearTriangle(mesh.n_faces());
+    for (std::size_t i = 0; i < points.size(); ++i)
+      if (hits[i].distanceSquared > 0.25 * tol2) nearTriangle[hits[i].triangle].push_back(std::uint32_t(i));
+    std::vector<char> touched(mesh.n_faces(), 0);
+    for (const auto& item : far) {
+      const std::size_t i = item.second;
+      const FH f = mesh.face_handle(hits[i].triangle);
+      if (touched[f.idx()] || mesh.status(f).deleted()) continue;
+      std::array<VH, 3> corners = faceVertices(mesh, f);
+      // Faces around the corners, and the points near them.
+      std::vector<FH> region;
+      for (VH c : corners)
+        for (FH g : mesh.vf_range(c))
+          if (std::find(region.begin(), region.end(), g) == region.end()) region.push_back(g);
+      std::vector<std::uint32_t> local;
+      for (FH g : region)
+        if (std::size_t(g.idx()) < nearTriangle.size()) local.insert(local.end(), nearTriangle[g.idx()].begin(), nearTriangle[g.idx()].end());
+      // The worst distance of those points to the faces around v (where a move changes things).
+      auto worstNear = [&](VH v) {
+        double worst = 0;
+        std::vector<FH> faces;
+        for (VH c : mesh.vv_range(v))
+          for (FH g : mesh.vf_range(c))
+            if (std::find(faces.begin(), faces.end(), g) == faces.end()) faces.push_back(g);
+        for (std::uint32_t k : local) {
+          double best = hits[k].distanceSquared;  // nothing gets worse than the old nearest
+          for (FH g : faces) {
+            auto fv = faceVertices(mesh, g);
+            const Vec3 q = closestPointOnTriangle(points[k], mesh.position(fv[0]), mesh.position(fv[1]), mesh.position(fv[2]));
+            best = std::min(best, (q - points[k]).squaredNorm());
+          }
+          worst = std::max(worst, best);
+        }
+        return worst;
+      };
+      const Vec3 s = points[i], foot = hits[i].point;
+      const double d = std::sqrt(-item.first);
+      bool done = false;
+      auto tryMove = [&](VH v) {
+        if (mesh.is_boundary(v)) return false;
+        const Vec3 p = mesh.position(v);
+        const double scoreBefore = std::min(1.0, starScore(v)), distBefore = worstNear(v);
+        const Vec3 normal = vertexNormal(mesh, v);
+        for (double reach : {1.0, 0.75, 0.5}) {
+          // Towards the far point, to `reach` of the way that brings it within 0.7 tolerance.
+          const Vec3 q = p + reach * ((s + (foot - s) * (0.7 * tolerance / d)) - foot);
+          if (!fanStaysValid(mesh, v, q, normal)) continue;
+          mesh.set_point(v, SurfaceMesh::toPoint(q));
+          if (starScore(v) >= scoreBefore && worstNear(v) < distBefore && starNearInput(v)) return true;
+          mesh.set_point(v, SurfaceMesh::toPoint(p));
+        }
+        return false;
+      };
+      // A bump: v moves by `delta`, its ring by half of it, so the triangles bend less.
+      auto tryBump = [&](VH v) {
+        if (mesh.is_boundary(v)) return false;
+        std::vector<VH> moved{v};
+        for (VH w : mesh.vv_range(v)) moved.push_back(w);
+        std::vector<FH> faces;
+        for (VH w : moved)
+          for (FH g : mesh.vf_range(w))
+            if (std::find(faces.begin(), faces.end(), g) == faces.end()) faces.push_back(g);
+        auto worstScore = [&]() {
+          double w = 1e300;
+          for (FH g : faces) {
+            auto fv = faceVertices(mesh, g);
+            w = std::min(w, score(mesh.position(fv[0]), mesh.position(fv[1]), mesh.position(fv[2])));
+          }
+          return w;
+        };
+        const double scoreBefore = std::min(1.0, worstScore()), distBefore = worstNear(v);
+        std::vector<Vec3> old;
+        std::vector<Vec3> normals;
+        for (VH w : moved) {
+          old.push_back(mesh.position(w));
+          normals.push_back(vertexNormal(mesh, w));
+        }
+        const Vec3 delta = (s + (foot - s) * (0.7 * tolerance / d)) - foot;
+        for (double reach : {1.0, 0.75}) {
+          bool valid = true;
+          for (std::size_t k = 0; k < moved.size() && valid; ++k) {
+            const Vec3 q = old[k] + (k == 0 ? reach : 0.5 * reach) * delta;
+            valid = fanStaysValid(mesh, moved[k], q, normals[k]);
+            mesh.set_point(moved[k], SurfaceMesh::toPoint(q));
+          }
+          if (valid && worstScore() >= scoreBefore && worstNear(v) < distBefore && starNearInput(v)) return true;
+          for (std::size_t k = 0; k < moved.size(); ++k) mesh.set_point(moved[k], SurfaceMesh::toPoint(old[k]));
+        }
+        return false;
+      };
+      std::sort(corners.begin(), corners.end(),
+                [&](VH a, VH b) { return (mesh.position(a) - s).squaredNorm() < (mesh.position(b) - s).squaredNorm(); });
+      for (VH v : corners)
+        if (tryMove(v) || tryBump(v)) {
+          ++report.moves;
+          done = true;
+          break;
+        }
+      if (!done) {
+        // A new vertex at the foot point, then towards the far point; undone if it does not help.
+        const VH w = mesh.add_vertex(SurfaceMesh::toPoint(foot));
+        mesh.split(f, w);
+        if (tryMove(w) && starScore(w) >= 1.0) {
+          ++report.inserted;
+          done = true;
+        } else {
+          for (HH h : mesh.voh_range(w))
+            if (mesh.is_collapse_ok(h)) {
+              mesh.collapse(h);
+              break;
+            }
+        }
+      }
+      if (done)
+        for (FH g : region)
+          if (std::size_t(g.idx()) < touched.size()) touched[g.idx()] = 1;
+    }
+  }
+  mesh.garbage_collection();
+  return report;
+}
+
+}  // namespace bimesh

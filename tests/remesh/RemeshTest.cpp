@@ -1,0 +1,139 @@
+// surface.remesh against its targets: closed, manifold, outward, no self-intersections, angles in
+// [25°, 120°], Hausdorff distance to the input within one cell, volume within 1%, topology kept.
+
+#include "../support/TestMeshes.h"
+#include "../support/TiledSurfaces.h"
+
+#include <bimesh/geometry/SelfIntersection.h>
+#include <bimesh/geometry/SurfaceDistance.h>
+#include <bimesh/io/MeshIO.h>
+#include <bimesh/quality/Quality.h>
+#include <bimesh/remesh/Remesh.h>
+
+#include <gtest/gtest.h>
+
+using namespace bimesh;
+
+namespace {
+
+struct Expect {
+  std::size_t components = 1;
+  std::int64_t genus = 0;
+  bool checkVolume = true;
+};
+
+void checkRemesh(const TriangleArrays& input, const RemeshOptions& options, const Expect& expect, const std::string& name) {
+  const SurfaceMesh in = buildSurfaceMesh(input);
+  ProgressSink sink;
+  const RemeshResult r = remeshSurface(in, options, Progress(sink));
+  const TriangleArrays out = toArrays(r.mesh);
+  const SurfaceQuality q = analyzeSurface(out.points, out.triangles);
+  SCOPED_TRACE(name);
+  EXPECT_TRUE(q.closed);
+  EXPECT_TRUE(q.manifold);
+  EXPECT_TRUE(q.consistentlyOriented);
+  EXPECT_GT(q.volume, 0.0) << "oriented inward";
+  EXPECT_GE(q.minAngle, 25.0);
+  EXPECT_LE(q.maxAngle, 120.0);
+  EXPECT_EQ(q.components, expect.components);
+  ASSERT_TRUE(q.genus);
+  EXPECT_EQ(*q.genus, expect.genus);
+  EXPECT_EQ(findSelfIntersections(out.points, out.triangles, 10).size(), 0u);
+  const double cell = r.metrics.number("grid.cell");
+  ASSERT_GT(cell, 0);
+  // Measured as meshcheck does: samples plus every vertex, both ways.
+  const SurfaceDistanceResult d = surfaceDistance(out, input, 100000, 12345);
+  EXPECT_LE(d.hausdorff, cell) << "Hausdorff " << d.hausdorff / cell << " cells (out->in " << d.maxAtoB / cell
+                               << ", in->out " << d.maxBtoA / cell << ")";
+  if (expect.checkVolume) {
+    const SurfaceQuality qi = analyzeSurface(input.points, input.triangles);
+    EXPECT_NEAR(q.volume / std::abs(qi.volume), 1.0, 0.01);
+  }
+}
+
+}  // namespace
+
+TEST(Remesh, TiledTubeLikeATTubule) {
+  checkRemesh(test::tiledTube(), RemeshOptions{}, {}, "tiled tube");
+}
+
+TEST(Remesh, TiledBeanWithSelfIntersectingCaps) {
+  const TriangleArrays bean = test::tiledBean();
+  ASSERT_GT(findSelfIntersections(bean.points, bean.triangles).size(), 0u) << "the test input should fold over";
+  // The input's own volume counts folded caps twice: compare with a clean remesh instead.
+  checkRemesh(bean, RemeshOptions{}, {1, 0, false}, "tiled bean");
+}
+
+TEST(Remesh, TorusKeepsItsHandle) {
+  checkRemesh(test::torus(3, 1, 48, 24), RemeshOptions{}, {1, 1, true}, "torus");
+}
+
+TEST(Remesh, SurvivesFlippedDuplicatedAndOpenInput) {
+  TriangleArrays s = test::icosphere(3, 5.0);
+  for (std::size_t f = 0; f < s.triangles.size(); f += 3) std::swap(s.triangles[f][1], s.triangles[f][2]);  // flipped
+  s.triangles.push_back(s.triangles[10]);                                                                   // duplicated
+  s.triangles.erase(s.triangles.begin() + 100);                                                             // a hole
+  RemeshOptions o;
+  o.resolution = 64;
+  const SurfaceMesh in = buildSurfaceMesh(s);
+  ProgressSink sink;
+  const RemeshResult r = remeshSurface(in, o, Progress(sink));
+  const TriangleArrays out = toArrays(r.mesh);
+  const SurfaceQuality q = analyzeSurface(out.points, out.triangles);
+  EXPECT_TRUE(q.closed);
+  EXPECT_TRUE(q.manifold);
+  EXPECT_GT(q.volume, 0.0);
+  EXPECT_NEAR(q.volume, 4.0 / 3.0 * M_PI * 125.0, 0.02 * 4.0 / 3.0 * M_PI * 125.0);
+  EXPECT_GE(q.minAngle, 25.0);
+  EXPECT_EQ(r.metrics.number("input.holes"), 1);
+}
+
+TEST(Remesh, IsDeterministic) {
+  RemeshOptions o;
+  o.resolution = 48;
+  const SurfaceMesh in = buildSurfaceMesh(test::tiledTube(5));
+  ProgressSink s1, s2;
+  const TriangleArrays a = toArrays(remeshSurface(in, o, Progress(s1)).mesh);
+  const TriangleArrays b = toArrays(remeshSurface(in, o, Progress(s2)).mesh);
+  EXPECT_EQ(a.triangles, b.triangles);
+  EXPECT_EQ(a.points, b.points);
+}
+
+TEST(Remesh, CancellationStopsIt) {
+  const SurfaceMesh in = buildSurfaceMesh(test::tiledTube());
+  ProgressSink sink;
+  sink.requestCancel();
+  EXPECT_THROW(remeshSurface(in, RemeshOptions{}, Progress(sink)), Cancelled);
+}
+
+TEST(Remesh, FeaturesThinnerThanACellFailClearly) {
+  TriangleArrays sliver = test::icosphere(2, 1.0);
+  for (Vec3& p : sliver.points) p.z() *= 0.001;  // a disc far thinner than a cell
+  RemeshOptions o;
+  o.resolution = 16;
+  ProgressSink sink;
+  try {
+    remeshSurface(buildSurfaceMesh(sliver), o, Progress(sink));
+    FAIL() << "expected a failure";
+  } catch (const StageFailure& e) {
+    EXPECT_NE(std::string(e.what()).find("raise the resolution"), std::string::npos) << e.what();
+  }
+}
+
+class RemeshSharedData : public ::testing::TestWithParam<std::tuple<const char*, std::int64_t>> {};
+
+TEST_P(RemeshSharedData, MeetsTheTargets) {
+  const auto data = test::sharedData();
+  if (data.empty()) GTEST_SKIP() << "shared/data is not present";
+  const auto [file, genus] = GetParam();
+  ReadResult read = readFile(data / file);
+  const TriangleArrays input = toArrays(*read.data.get<SurfaceMesh>(), false);
+  checkRemesh(input, RemeshOptions{}, {1, genus, true}, file);
+}
+
+INSTANTIATE_TEST_SUITE_P(ClosedSurfaces, RemeshSharedData,
+                         ::testing::Values(std::tuple{"surface-bio/gamer_single-TT.off", 0},
+                                           std::tuple{"surface-bio/gamer_2jho_molsurf.off", 1},
+                                           std::tuple{"surface-bio/mesh_tools_ra_shaft.stl", 1},
+                                           std::tuple{"surface-geom/pmp_bunny_adaptive.off", 0},
+                                           std::tuple{"surface-geom/libigl_fertility.off", 4}));
