@@ -66,7 +66,7 @@ target_compile_definitions(bimesh_host_tests PRIVATE
   BIMESH_EXAMPLE_PLUGIN_DIR="${CMAKE_CURRENT_BINARY_DIR}/example-plugin/plugins")
 
 # bimesh-studio (Qt Test): the document, undo, cancel, the generated panel, plugins, pipelines,
-# sessions and selections run offscreen.
+# sessions and selections run offscreen; the smoke test renders the real window under Xvfb.
 if(BIMESH_BUILD_STUDIO AND TARGET bimesh_studio_lib)
   add_executable(bimesh_studio_tests
     studio/StudioTestMain.cpp studio/StudioTestSupport.h studio/StudioTestSupport.cpp
@@ -83,4 +83,13 @@ if(BIMESH_BUILD_STUDIO AND TARGET bimesh_studio_lib)
     set_tests_properties(studio.${name} PROPERTIES TIMEOUT 300
       ENVIRONMENT "QT_QPA_PLATFORM=offscreen;BIMESH_PLUGIN_PATH=${BIMESH_TEST_PLUGIN_DIR}")
   endforeach()
+
+  add_executable(bimesh_studio_smoke studio/SmokeTest.cpp)
+  target_link_libraries(bimesh_studio_smoke PRIVATE bimesh_studio_lib Qt6::Test bimesh_warnings)
+  add_dependencies(bimesh_studio_smoke ${_studio_plugins})
+  add_test(NAME studio.smoke
+    COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/studio/run-under-xvfb.sh $<TARGET_FILE:bimesh_studio_smoke>
+            ${PROJECT_SOURCE_DIR}/resources/examples/single-TT.off)
+  set_tests_properties(studio.smoke PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77
+    ENVIRONMENT "QT3D_RENDERER=opengl;LIBGL_ALWAYS_SOFTWARE=1")
 endif()

@@ -26,8 +26,26 @@ add_library(bimesh_studio_lib STATIC
   quality/QualityReport.h quality/QualityReport.cpp
   quality/ColorMap.h quality/ColorMap.cpp
   quality/QualityCache.h quality/QualityCache.cpp
+  quality/QualityDock.h quality/QualityDock.cpp
+  quality/ColorLegend.h quality/ColorLegend.cpp
+  viewport/DisplayMesh.h viewport/DisplayMesh.cpp
+  viewport/RenderArrays.h viewport/RenderArrays.cpp
+  viewport/ViewOptions.h
+  viewport/CameraMath.h viewport/CameraMath.cpp
+  viewport/Picking.h viewport/Picking.cpp
+  viewport/SceneMaterials.h viewport/SceneMaterials.cpp
+  viewport/ModelView.h viewport/ModelView.cpp
+  viewport/Viewport.h viewport/Viewport.cpp
+  ui/Icons.h ui/Icons.cpp
+  ui/ModelTreeModel.h ui/ModelTreeModel.cpp
+  ui/ModelsDock.h ui/ModelsDock.cpp
   ui/PluginListModel.h ui/PluginListModel.cpp
   ui/PluginsDialog.h ui/PluginsDialog.cpp
+  ui/JobsBar.h ui/JobsBar.cpp
+  ui/InfoDock.h ui/InfoDock.cpp
+  ui/CrossSectionDock.h ui/CrossSectionDock.cpp
+  ui/TransformDialog.h ui/TransformDialog.cpp
+  ui/MainWindow.h ui/MainWindow.cpp
 )
 target_include_directories(bimesh_studio_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 set_target_properties(bimesh_studio_lib PROPERTIES AUTOMOC ON)
@@ -37,3 +55,15 @@ target_compile_definitions(bimesh_studio_lib PUBLIC
 target_link_libraries(bimesh_studio_lib
   PUBLIC bimesh::core bimesh::pluginhost Qt6::Widgets Qt6::Concurrent
   PRIVATE Qt6::3DCore Qt6::3DRender Qt6::3DExtras Qt6::3DInput Qt6::Charts bimesh_warnings)
+
+add_executable(bimesh_studio main.cpp)
+set_target_properties(bimesh_studio PROPERTIES
+  OUTPUT_NAME bimesh-studio
+  INSTALL_RPATH "$ORIGIN/../${BIMESH_INSTALL_LIBDIR}")
+target_link_libraries(bimesh_studio PRIVATE bimesh_studio_lib bimesh_warnings)
+install(TARGETS bimesh_studio RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
+# Building the GUI builds the plugins it loads.
+get_property(_bimesh_plugins GLOBAL PROPERTY BIMESH_PLUGIN_TARGETS)
+if(_bimesh_plugins)
+  add_dependencies(bimesh_studio ${_bimesh_plugins})
+endif()

@@ -3,6 +3,7 @@
 #include "StudioTestSupport.h"
 
 #include <QApplication>
+#include <QSettings>
 #include <QStandardPaths>
 
 #include <cstring>
@@ -12,6 +13,7 @@ int main(int argc, char** argv) {
   QApplication app(argc, argv);
   QApplication::setOrganizationName(QStringLiteral("bimesh-tests"));
   QStandardPaths::setTestModeEnabled(true);
+  QSettings().clear();  // test settings persist between runs; every run starts fresh
   auto& tests = bimesh::studio::support::testRegistry();
   std::vector<std::string> chosen;
   int first = 1;

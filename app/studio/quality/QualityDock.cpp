@@ -1,0 +1,207 @@
+#include "quality/QualityDock.h"
+
+#include "document/Document.h"
+#include "quality/QualityCache.h"
+
+#include <QtCharts/QBarCategoryAxis>
+#include <QtCharts/QBarSeries>
+#include <QtCharts/QBarSet>
+#include <QtCharts/QChart>
+#include <QtCharts/QChartView>
+#include <QtCharts/QLineSeries>
+#include <QtCharts/QValueAxis>
+
+#include <QComboBox>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QPushButton>
+#include <QScrollArea>
+#include <QVBoxLayout>
+
+#include <cmath>
+
+namespace bimesh::studio {
+
+struct QualityDock::Chart {
+  QChart* chart = nullptr;
+  QChartView* view = nullptr;
+  std::vector<qint64> bars;
+  double width = 5;
+};
+
+QualityDock::QualityDock(Document& doc, QualityCache& cache, QWidget* parent)
+    : QWidget(parent), chart_(std::make_unique<Chart>()), doc_(doc), cache_(cache) {
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(2, 2, 2, 2);
+  title_ = new QLabel(this);
+  title_->setWordWrap(true);
+  layout->addWidget(title_);
+  auto* row = new QHBoxLayout;
+  row->addWidget(new QLabel(tr("Bins:"), this));
+  binWidth_ = new QComboBox(this);
+  binWidth_->setObjectName(QStringLiteral("binWidth"));
+  for (int w : {1, 2, 5, 10}) binWidth_->addItem(QStringLiteral("%1°").arg(w), w);
+  binWidth_->setCurrentIndex(2);
+  row->addWidget(binWidth_);
+  row->addStretch(1);
+  auto* clear = new QPushButton(tr("Clear highlight"), this);
+  row->addWidget(clear);
+  layout->addLayout(row);
+
+  chart_->chart = new QChart;
+  chart_->chart->legend()->hide();
+  chart_->chart->setMargins(QMargins(2, 2, 2, 2));
+  chart_->chart->setAnimationOptions(QChart::NoAnimation);
+  chart_->view = new QChartView(chart_->chart, this);
+  chart_->view->setObjectName(QStringLiteral("histogram"));
+  chart_->view->setRenderHint(QPainter::Antialiasing);
+  chart_->view->setMinimumHeight(200);
+  layout->addWidget(chart_->view, 2);
+  highlight_ = new QLabel(this);
+  highlight_->setWordWrap(true);
+  layout->addWidget(highlight_);
+
+  auto* scroll = new QScrollArea(this);
+  scroll->setWidgetResizable(true);
+  factsBox_ = new QWidget(scroll);
+  facts_ = new QFormLayout(factsBox_);
+  scroll->setWidget(factsBox_);
+  layout->addWidget(scroll, 1);
+
+  connect(binWidth_, &QComboBox::currentIndexChanged, this, &QualityDock::rebuildChart);
+  connect(clear, &QPushButton::clicked, this, [this] {
+    highlight_->clear();
+    emit highlightCleared();
+  });
+  connect(&cache_, &QualityCache::ready, this, [this](const void* identity) {
+    const Model* m = doc_.model(id_);
+    if (m && m->data.identity() == identity) refresh();
+  });
+  connect(&doc_, &Document::modelChanged, this, [this](ModelId id, int what) {
+    if (id == id_ && (what & ChangedData)) refresh();
+  });
+  connect(&doc_, &Document::modelRemoved, this, [this](ModelId id) {
+    if (id == id_) setModel(0);
+  });
+  refresh();
+}
+
+QualityDock::~QualityDock() = default;
+
+void QualityDock::setModel(ModelId id) {
+  if (id == id_) return;
+  id_ = id;
+  highlight_->clear();
+  refresh();
+}
+
+void QualityDock::refresh() {
+  const Model* m = doc_.model(id_);
+  report_ = m ? cache_.request(m->data) : nullptr;
+  while (facts_->rowCount() > 0) facts_->removeRow(0);
+  if (!m || (m->data.kind() != DataKind::Surface && m->data.kind() != DataKind::TetMesh)) {
+    title_->setText(tr("<i>Choose a surface or tet mesh in the models list to see its quality.</i>"));
+    report_.reset();
+  } else if (!report_) {
+    title_->setText(tr("Measuring %1…").arg(m->name.toHtmlEscaped()));
+  } else {
+    const bool tets = report_->kind == DataKind::TetMesh;
+    title_->setText(tr("<b>%1</b>: %2 angles, min <b>%3°</b>, max <b>%4°</b>")
+                        .arg(m->name.toHtmlEscaped(), tets ? tr("dihedral") : tr("triangle"))
+                        .arg(report_->min, 0, 'f', 2)
+                        .arg(report_->max, 0, 'f', 2));
+    for (const auto& [label, value] : report_->facts) facts_->addRow(label + QLatin1Char(':'), new QLabel(value, factsBox_));
+  }
+  rebuildChart();
+}
+
+std::vector<qint64> QualityDock::bars() const { return chart_->bars; }
+double QualityDock::binWidth() const { return chart_->width; }
+
+void QualityDock::rebuildChart() {
+  QChart* chart = chart_->chart;
+  chart->removeAllSeries();
+  for (QAbstractAxis* a : chart->axes()) {
+    chart->removeAxis(a);
+    delete a;
+  }
+  chart_->bars.clear();
+  if (!report_) return;
+  const int width = binWidth_->currentData().toInt();
+  chart_->width = width;
+  const int n = 180 / width;
+  chart_->bars.assign(std::size_t(n), 0);
+  const auto& counts = report_->histogram.counts;
+  for (std::size_t i = 0; i < counts.size(); ++i) chart_->bars[std::min<std::size_t>(i / std::size_t(width), std::size_t(n - 1))] += counts[i];
+
+  auto* set = new QBarSet(report_->kind == DataKind::TetMesh ? tr("Dihedral angles") : tr("Triangle angles"));
+  set->setColor(QColor(0x42, 0x7b, 0xc0));
+  set->setBorderColor(QColor(0x2a, 0x50, 0x80));
+  qint64 most = 1;
+  for (qint64 c : chart_->bars) {
+    *set << double(c);
+    most = std::max(most, c);
+  }
+  auto* series = new QBarSeries;
+  series->setBarWidth(0.95);
+  series->append(set);
+  chart->addSeries(series);
+  // Category labels every 30°; the others are distinct invisible names.
+  QStringList categories;
+  for (int i = 0; i < n; ++i)
+    categories << ((i * width) % 30 == 0 ? QStringLiteral("%1°").arg(i * width) : QString(i + 1, QChar(0x200B)));
+  auto* x = new QBarCategoryAxis;
+  x->append(categories);
+  auto* y = new QValueAxis;
+  y->setRange(0, double(most) * 1.08);
+  y->setLabelFormat(QStringLiteral("%d"));
+  chart->addAxis(x, Qt::AlignBottom);
+  chart->addAxis(y, Qt::AlignLeft);
+  series->attachAxis(x);
+  series->attachAxis(y);
+
+  // The minimum and maximum, as vertical lines on a degree axis aligned with the bars.
+  auto* degrees = new QValueAxis;
+  degrees->setRange(0, 180);
+  degrees->setVisible(false);
+  chart->addAxis(degrees, Qt::AlignTop);
+  auto marker = [&](double at, const QColor& color, const QString& name) {
+    auto* line = new QLineSeries;
+    line->setName(name);
+    line->append(at, 0);
+    line->append(at, double(most) * 1.08);
+    QPen pen(color, 2, Qt::DashLine);
+    line->setPen(pen);
+    chart->addSeries(line);
+    line->attachAxis(degrees);
+    line->attachAxis(y);
+  };
+  marker(report_->min, QColor(0xd3, 0x2f, 0x2f), tr("minimum %1°").arg(report_->min, 0, 'f', 2));
+  marker(report_->max, QColor(0xf5, 0x7c, 0x00), tr("maximum %1°").arg(report_->max, 0, 'f', 2));
+  chart->legend()->setVisible(true);
+  chart->legend()->setAlignment(Qt::AlignBottom);
+  connect(set, &QBarSet::clicked, this, &QualityDock::clickBar);
+  connect(set, &QBarSet::hovered, this, [this, width](bool on, int index) {
+    if (on && index >= 0 && std::size_t(index) < chart_->bars.size())
+      chart_->view->setToolTip(tr("%1° to %2°: %3 angles — click to highlight their elements")
+                                   .arg(index * width)
+                                   .arg((index + 1) * width)
+                                   .arg(chart_->bars[std::size_t(index)]));
+  });
+}
+
+void QualityDock::clickBar(int index) {
+  if (!report_ || index < 0 || std::size_t(index) >= chart_->bars.size()) return;
+  const double lo = index * chart_->width, hi = lo + chart_->width;
+  std::vector<std::int32_t> elements = elementsWithAngleIn(*report_, lo, hi);
+  const bool tets = report_->kind == DataKind::TetMesh;
+  highlight_->setText(tr("Highlighted %1 %2 with an angle between %3° and %4° (drawn on top, in magenta).")
+                          .arg(elements.size())
+                          .arg(tets ? tr("tets") : tr("triangles"))
+                          .arg(lo)
+                          .arg(hi));
+  emit highlightRequested(id_, elements);
+}
+
+}  // namespace bimesh::studio

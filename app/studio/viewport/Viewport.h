@@ -1,0 +1,79 @@
+#pragma once
+// The central 3D view (Qt3D in a window container): every visible model, in points / edges /
+// faces / faces+edges, flat or smooth, with bounding boxes, a cross-section, quality colours,
+// histogram highlights and face selections; standard views, fit, and ParaView-like mouse
+// navigation (left: rotate, middle or Shift+left: pan, right or wheel: zoom, Ctrl+left: zoom to
+// a rectangle, double-click: centre on the point). Qt3D stays inside the .cpp files.
+
+#include "document/Model.h"
+#include "selection/FaceSelectionOps.h"
+#include "viewport/ViewOptions.h"
+
+#include <QImage>
+#include <QWidget>
+
+#include <memory>
+#include <vector>
+
+namespace bimesh::studio {
+
+class Document;
+class QualityCache;
+
+class Viewport : public QWidget {
+  Q_OBJECT
+public:
+  enum class StandardView { PlusX, MinusX, PlusY, MinusY, PlusZ, MinusZ, Isometric };
+  enum class Tool { Navigate, PickFaces, RectangleSelect, BrushSelect, ZoomToRegion };
+
+  Viewport(Document& doc, QualityCache& quality, QWidget* parent = nullptr);
+  ~Viewport() override;
+
+  DisplayMode displayMode() const;
+  void setDisplayMode(DisplayMode mode);
+  Shading shading() const;
+  void setShading(Shading shading);
+  bool boundingBoxVisible() const;
+  void setBoundingBoxVisible(bool on);
+  bool qualityColors() const;
+  void setQualityColors(bool on);
+  ClipPlane clipPlane() const;
+  void setClipPlane(const ClipPlane& clip);
+
+  void setStandardView(StandardView view);
+  void fitToView();
+  // Where the camera looks (unit vector), for a cross-section facing the viewer.
+  Vec3 viewDirection() const;
+
+  // Elements (faces or tets) of a model drawn on top in a highlight colour.
+  void setHighlight(ModelId model, std::vector<std::int32_t> elements);
+  void clearHighlight();
+
+  Tool tool() const;
+  void setTool(Tool tool);
+  // The surface that the selection tools pick faces of.
+  void setSelectionTarget(ModelId surface);
+  void setBrushRadius(int pixels);
+
+  // True while geometry is still being built in the background.
+  bool isBusy() const;
+  // The next rendered frame (render capture), null when none came within the timeout.
+  QImage grabFrame(int timeoutMs = 10000);
+
+signals:
+  void selectionRequested(bimesh::studio::ModelId surface, const std::vector<std::int32_t>& faces,
+                          bimesh::studio::SelectMode mode);
+  void geometryReady();
+  void message(const QString& text);
+  // Files dropped onto the 3D view (the window container does not pass them on).
+  void filesDropped(const QStringList& paths);
+
+protected:
+  bool eventFilter(QObject* watched, QEvent* event) override;
+
+private:
+  struct Private;
+  std::unique_ptr<Private> d;
+};
+
+}  // namespace bimesh::studio

@@ -1,0 +1,160 @@
+// Smoke test of the whole application under Xvfb with Mesa's software OpenGL: open the example,
+// run a stage through the generated panel, capture the Qt3D viewport and check that the image
+// shows the background where it should (corners) and a shaded mesh in the middle; then colour
+// by quality and cut the view, and check again.
+#include "Studio.h"
+#include "panel/StagePanel.h"
+#include "ui/CrossSectionDock.h"
+#include "ui/MainWindow.h"
+#include "viewport/Viewport.h"
+
+#include <QApplication>
+#include <QPushButton>
+#include <QUndoStack>
+#include <QSet>
+#include <QSettings>
+#include <QStandardPaths>
+#include <QTest>
+
+#include <cstdio>
+#include <cstdlib>
+
+using namespace bimesh;
+using namespace bimesh::studio;
+
+namespace {
+
+int failures = 0;
+void check(bool ok, const QString& what) {
+  std::printf("%s: %s\n", ok ? "ok  " : "FAIL", qPrintable(what));
+  if (!ok) ++failures;
+}
+
+bool near(QRgb a, QColor b, int tolerance) {
+  return std::abs(qRed(a) - b.red()) <= tolerance && std::abs(qGreen(a) - b.green()) <= tolerance &&
+         std::abs(qBlue(a) - b.blue()) <= tolerance;
+}
+
+// The background is a vertical gradient from `top` to `bottom`.
+QColor backgroundAt(int y, int height, const QColor& top, const QColor& bottom) {
+  const double t = height > 1 ? double(y) / (height - 1) : 0;
+  return QColor(int(top.red() + (bottom.red() - top.red()) * t), int(top.green() + (bottom.green() - top.green()) * t),
+                int(top.blue() + (bottom.blue() - top.blue()) * t));
+}
+
+struct FrameStats {
+  double meshFraction = 0;   // pixels that are not background
+  int colours = 0;           // distinct colours among them (shading makes many)
+  int reddish = 0;           // strongly red pixels (bad elements under quality colouring)
+  bool cornersAreBackground = false;
+};
+
+FrameStats analyze(const QImage& img) {
+  const QColor top(0x5b, 0x63, 0x78), bottom(0x1f, 0x23, 0x2d);
+  FrameStats s;
+  const int w = img.width(), h = img.height();
+  int corners = 0;
+  for (auto [x, y] : {std::pair{2, 2}, {w - 3, 2}, {2, h - 3}, {w - 3, h - 3}})
+    if (near(img.pixel(x, y), backgroundAt(y, h, top, bottom), 14)) ++corners;
+  s.cornersAreBackground = corners == 4;
+  QSet<QRgb> colours;
+  qint64 mesh = 0;
+  for (int y = 0; y < h; y += 2)
+    for (int x = 0; x < w; x += 2) {
+      const QRgb p = img.pixel(x, y);
+      if (near(p, backgroundAt(y, h, top, bottom), 14)) continue;
+      ++mesh;
+      colours.insert(p & 0xfff0f0f0);
+      if (qRed(p) > 150 && qGreen(p) < 90 && qBlue(p) < 90) ++s.reddish;
+    }
+  s.meshFraction = double(mesh) / (double(w / 2) * double(h / 2));
+  s.colours = colours.size();
+  return s;
+}
+
+QImage settledFrame(MainWindow& window) {
+  QTest::qWaitFor([&] { return !window.viewport()->isBusy(); }, 60000);
+  QTest::qWait(300);
+  window.viewport()->grabFrame(10000);  // the first frame after new geometry may predate it
+  return window.viewport()->grabFrame(10000);
+}
+
+void save(const QImage& img, const char* name) {
+  if (const char* dir = std::getenv("BIMESH_SMOKE_OUTPUT")) img.save(QString::fromLocal8Bit(dir) + QLatin1Char('/') + QLatin1String(name));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (!qEnvironmentVariableIsSet("QT3D_RENDERER")) qputenv("QT3D_RENDERER", "opengl");
+  QApplication app(argc, argv);
+  QApplication::setOrganizationName(QStringLiteral("bimesh-tests"));
+  QStandardPaths::setTestModeEnabled(true);
+  QSettings().clear();  // test settings persist between runs; every run starts fresh
+  if (argc < 2) {
+    std::fprintf(stderr, "usage: %s EXAMPLE.off\n", argv[0]);
+    return 2;
+  }
+  Studio studio;
+  MainWindow window(studio);
+  window.resize(1200, 760);
+  window.show();
+  check(QTest::qWaitForWindowExposed(&window, 10000), QStringLiteral("the main window is shown"));
+
+  bool opened = false;
+  QObject::connect(&studio, &Studio::fileOpened, [&] { opened = true; });
+  window.openPaths({QString::fromLocal8Bit(argv[1])});
+  check(QTest::qWaitFor([&] { return opened; }, 30000), QStringLiteral("the example opens"));
+  if (!opened) return 1;
+
+  const QImage first = settledFrame(window);
+  check(!first.isNull(), QStringLiteral("the viewport renders a frame (%1x%2)").arg(first.width()).arg(first.height()));
+  if (first.isNull()) return 1;
+  save(first, "opened.png");
+  FrameStats s = analyze(first);
+  check(s.cornersAreBackground, QStringLiteral("the corners show the background gradient"));
+  check(s.meshFraction > 0.03 && s.meshFraction < 0.9, QStringLiteral("the mesh covers %1% of the view").arg(100 * s.meshFraction, 0, 'f', 1));
+  check(s.colours > 30, QStringLiteral("the mesh is shaded (%1 distinct colours)").arg(s.colours));
+
+  // Run a stage through the generated panel.
+  window.showStage(QStringLiteral("mesh.convert"));
+  StagePanel* panel = window.stagePanel();
+  check(panel->stageId() == QStringLiteral("mesh.convert"), QStringLiteral("the panel shows mesh.convert"));
+  bool finished = false, committed = false;
+  QObject::connect(&studio.runner(), &StageRunner::jobFinished, [&](StageJob*, bool c) {
+    finished = true;
+    committed = c;
+  });
+  QTest::mouseClick(panel->runButton(), Qt::LeftButton);
+  check(QTest::qWaitFor([&] { return finished; }, 30000) && committed, QStringLiteral("the stage ran and its result was committed"));
+  check(studio.document().models().size() == 2, QStringLiteral("the result is a second model"));
+  const QImage second = settledFrame(window);
+  save(second, "after-stage.png");
+  s = analyze(second);
+  check(s.cornersAreBackground && s.meshFraction > 0.03, QStringLiteral("the result is drawn (%1%)").arg(100 * s.meshFraction, 0, 'f', 1));
+
+  // Quality colours: most triangles of this contour-tiled surface have an angle under 10°.
+  window.viewport()->setQualityColors(true);
+  QTest::qWait(200);
+  const QImage quality = settledFrame(window);
+  save(quality, "quality.png");
+  s = analyze(quality);
+  check(s.reddish > 500, QStringLiteral("quality colouring shows bad triangles in red (%1 pixels)").arg(s.reddish));
+
+  // A cross-section hides part of the mesh.
+  window.viewport()->setQualityColors(false);
+  const double before = s.meshFraction;
+  window.crossSectionDock()->setOrientation(3);  // facing the view: the near half goes
+  window.crossSectionDock()->setDepth(0.5);
+  window.crossSectionDock()->setEnabledCut(true);
+  const QImage cut = settledFrame(window);
+  save(cut, "cut.png");
+  s = analyze(cut);
+  check(s.cornersAreBackground && s.meshFraction > 0.01 && s.meshFraction < before,
+        QStringLiteral("the cross-section hides part of the mesh (%1% left of %2%)").arg(100 * s.meshFraction, 0, 'f', 1).arg(100 * before, 0, 'f', 1));
+
+  std::printf("%d failure(s)\n", failures);
+  studio.document().undoStack()->setClean();  // no "save the session?" question on close
+  window.close();
+  return failures == 0 ? 0 : 1;
+}
