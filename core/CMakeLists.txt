@@ -13,6 +13,7 @@ add_library(bimesh_core SHARED
   src/geometry/SelfIntersection.cpp
   src/geometry/SurfaceDistance.cpp
   src/geometry/SpatialOrder.cpp
+  src/geometry/HugePages.cpp
   src/stage/Param.cpp
   src/stage/Metrics.cpp
   src/stage/Stage.cpp

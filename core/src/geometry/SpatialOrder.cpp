@@ -1,5 +1,7 @@
 #include <bimesh/geometry/SpatialOrder.h>
 
+#include "geometry/HugePages.h"
+
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_sort.h>
@@ -30,7 +32,9 @@ std::vector<std::uint32_t> mortonOrder(const std::vector<Vec3>& points) {
   const Vec3 size = box.size();
   const double extent = std::max({size.x(), size.y(), size.z(), 1e-300});
   const double scale = double((1 << 21) - 1) / extent;
-  std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(points.size());
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed;
+  detail::reserveHuge(keyed, points.size());
+  keyed.resize(points.size());
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, points.size(), 4096), [&](const tbb::blocked_range<std::size_t>& r) {
     for (std::size_t i = r.begin(); i < r.end(); ++i) {
       std::uint64_t code = 0;
@@ -42,7 +46,9 @@ std::vector<std::uint32_t> mortonOrder(const std::vector<Vec3>& points) {
     }
   });
   tbb::parallel_sort(keyed.begin(), keyed.end());
-  std::vector<std::uint32_t> order(points.size());
+  std::vector<std::uint32_t> order;
+  detail::reserveHuge(order, points.size());
+  order.resize(points.size());
   for (std::size_t i = 0; i < keyed.size(); ++i) order[i] = keyed[i].second;
   return order;
 }

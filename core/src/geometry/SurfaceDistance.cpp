@@ -4,6 +4,8 @@
 #include <bimesh/geometry/SpatialOrder.h>
 #include <bimesh/geometry/TriangleBvh.h>
 
+#include "geometry/HugePages.h"
+
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
@@ -31,7 +33,9 @@ struct OneSided {
 };
 
 OneSided oneSided(const std::vector<Vec3>& samples, const TriangleBvh& to) {
-  std::vector<double> distance(samples.size());
+  std::vector<double> distance;
+  detail::reserveHuge(distance, samples.size());
+  distance.resize(samples.size());
   const std::vector<std::uint32_t> order = mortonOrder(samples);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, samples.size(), 512), [&](const tbb::blocked_range<std::size_t>& r) {
     for (std::size_t k = r.begin(); k < r.end(); ++k)
@@ -60,8 +64,8 @@ std::vector<Vec3> sampleSurface(const TriangleArrays& surface, std::size_t sampl
     cumulativeArea[t] = total;
   }
   std::vector<Vec3> out;
+  detail::reserveHuge(out, (total > 0 ? samples : 0) + p.size());
   if (total > 0) {
-    out.reserve(samples + p.size());
     std::mt19937_64 rng(seed);
     for (std::size_t k = 0; k < samples; ++k) {
       const double at = uniform(rng) * total;

@@ -2,6 +2,8 @@
 
 #include <bimesh/core/Error.h>
 
+#include "geometry/HugePages.h"
+
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_invoke.h>
@@ -11,6 +13,10 @@
 #include <cmath>
 #include <memory>
 #include <string>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace bimesh {
 namespace {
@@ -72,13 +78,26 @@ struct Item {
   float centroid(int k) const { return 0.5f * (box.lo[k] + box.hi[k]); }
 };
 
+// The hottest function of closest-point queries. Plain C++ compiles max(d, 0) to a branch per
+// axis, which is mispredicted often; SSE2's max instructions have none.
 double boxDistanceSquared(const TriangleBvh::Node& n, const Vec3& q) {
+#if defined(__SSE2__)
+  const __m128d zero = _mm_setzero_pd();
+  const __m128d qxy = _mm_loadu_pd(q.data()), qz = _mm_load_sd(q.data() + 2);
+  const __m128d loxy = _mm_cvtps_pd(_mm_setr_ps(n.lo[0], n.lo[1], 0, 0)), hixy = _mm_cvtps_pd(_mm_setr_ps(n.hi[0], n.hi[1], 0, 0));
+  const __m128d loz = _mm_set_sd(n.lo[2]), hiz = _mm_set_sd(n.hi[2]);
+  const __m128d dxy = _mm_max_pd(_mm_max_pd(_mm_sub_pd(loxy, qxy), _mm_sub_pd(qxy, hixy)), zero);
+  const __m128d dz = _mm_max_sd(_mm_max_sd(_mm_sub_sd(loz, qz), _mm_sub_sd(qz, hiz)), zero);
+  const __m128d squares = _mm_mul_pd(dxy, dxy);
+  return _mm_cvtsd_f64(_mm_add_sd(_mm_add_sd(squares, _mm_unpackhi_pd(squares, squares)), _mm_mul_sd(dz, dz)));
+#else
   double d2 = 0;
   for (int k = 0; k < 3; ++k) {
     const double d = std::max({double(n.lo[k]) - q[k], q[k] - double(n.hi[k]), 0.0});
     d2 += d * d;
   }
   return d2;
+#endif
 }
 
 // What a range of items spans: the union of their boxes and the bounds of their centroids.
@@ -133,6 +152,8 @@ public:
     const std::int32_t mid = split.mid;
     if (end - begin > kParallelRange) {
       std::vector<TriangleBvh::Node> left, right;
+      detail::reserveHuge(left, 2 * std::size_t(mid - begin));  // at most this many
+      detail::reserveHuge(right, 2 * std::size_t(end - mid));
       tbb::parallel_invoke([&] { build(begin, mid, depth + 1, split.left, left); },
                            [&] { build(mid, end, depth + 1, split.right, right); });
       append(left, out);
@@ -320,9 +341,9 @@ struct Ray {
   }
 };
 
-}  // namespace
-
-Vec3 closestPointOnTriangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
+// Ericson's region method; see closestPointOnTriangle. Internal, so that the hot loops can inline
+// it (an exported function may be interposed, and calls to it cannot be inlined).
+Vec3 closestPoint(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
   const Vec3 ab = b - a, ac = c - a, ap = p - a;
   const double d1 = ab.dot(ap), d2 = ac.dot(ap);
   if (d1 <= 0 && d2 <= 0) return a;
@@ -351,6 +372,10 @@ Vec3 closestPointOnTriangle(const Vec3& p, const Vec3& a, const Vec3& b, const V
   return best;
 }
 
+}  // namespace
+
+Vec3 closestPointOnTriangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) { return closestPoint(p, a, b, c); }
+
 TriangleBvh::TriangleBvh(const std::vector<Vec3>& points, const std::vector<Triangle>& triangles) {
   if (triangles.empty()) return;
   if (triangles.size() > std::size_t(std::numeric_limits<std::int32_t>::max()))
@@ -363,6 +388,7 @@ TriangleBvh::TriangleBvh(const std::vector<Vec3>& points, const std::vector<Tria
                          std::to_string(points.size()));
 
   const std::unique_ptr<Item[]> items(new Item[n]);
+  detail::adviseHugePages(items.get(), n * sizeof(Item));
   tbb::parallel_for(tbb::blocked_range<std::int32_t>(0, n, 4096), [&](const tbb::blocked_range<std::int32_t>& r) {
     for (std::int32_t t = r.begin(); t < r.end(); ++t) {
       BoundingBox box;
@@ -386,16 +412,19 @@ TriangleBvh::TriangleBvh(const std::vector<Vec3>& points, const std::vector<Tria
         a.extend(b);
         return a;
       });
-  nodes_.reserve(2 * std::size_t(n));  // address space only: pages are touched as nodes come
+  detail::reserveHuge(nodes_, 2 * std::size_t(n));  // address space only: pages are touched as nodes come
   Builder builder(items.get());
   builder.build(0, n, 0, builder.boundsOf(0, n), nodes_);
 
   // Points renumbered in order of first use, so that a leaf's corners sit together in memory.
+  detail::reserveHuge(triangleIds_, n);
+  detail::reserveHuge(slotTriangles_, n);
   triangleIds_.resize(n);
   slotTriangles_.resize(n);
-  std::vector<std::int32_t> renumbered(points.size(), -1);
-  std::vector<std::int32_t> original;
-  original.reserve(std::min(points.size(), 3 * std::size_t(n)));
+  std::vector<std::int32_t> renumbered, original;
+  detail::reserveHuge(renumbered, points.size());
+  renumbered.assign(points.size(), -1);
+  detail::reserveHuge(original, std::min(points.size(), 3 * std::size_t(n)));
   for (std::int32_t s = 0; s < n; ++s) {
     triangleIds_[s] = items[s].triangle;
     const Triangle& t = triangles[items[s].triangle];
@@ -408,6 +437,7 @@ TriangleBvh::TriangleBvh(const std::vector<Vec3>& points, const std::vector<Tria
       slotTriangles_[s][c] = id;
     }
   }
+  detail::reserveHuge(points_, original.size());
   points_.resize(original.size());
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, original.size(), 4096), [&](const tbb::blocked_range<std::size_t>& r) {
     for (std::size_t i = r.begin(); i < r.end(); ++i) points_[i] = points[original[i]];
@@ -415,8 +445,10 @@ TriangleBvh::TriangleBvh(const std::vector<Vec3>& points, const std::vector<Tria
 }
 
 TriangleBvh::ClosestHit TriangleBvh::closest(const Vec3& q, double maxDistanceSquared) const {
-  constexpr std::int32_t kNone = std::numeric_limits<std::int32_t>::max();
-  ClosestHit best{maxDistanceSquared, Vec3::Zero(), kNone};
+  // Only the distance, index and slot are tracked on the way (without branches: which triangle
+  // of a leaf is nearest is unpredictable); the point is found again at the end.
+  double best = maxDistanceSquared, limit = best * kPruneSlack;
+  std::int32_t bestSlot = -1, bestId = std::numeric_limits<std::int32_t>::max();
   struct Pending {
     std::int32_t node;
     double distanceSquared;
@@ -426,27 +458,32 @@ TriangleBvh::ClosestHit TriangleBvh::closest(const Vec3& q, double maxDistanceSq
   if (!nodes_.empty()) stack[top++] = {0, boxDistanceSquared(nodes_[0], q)};
   while (top > 0) {
     const Pending pending = stack[--top];
-    if (pending.distanceSquared > best.distanceSquared * kPruneSlack) continue;
+    if (pending.distanceSquared > limit) continue;
     const Node& node = nodes_[pending.node];
     if (node.isLeaf()) {
       for (std::int32_t slot = node.first; slot < node.first + node.count; ++slot) {
         const Triangle& t = slotTriangles_[slot];
-        const Vec3 p = closestPointOnTriangle(q, points_[t[0]], points_[t[1]], points_[t[2]]);
-        const double d2 = (p - q).squaredNorm();
+        const double d2 = (closestPoint(q, points_[t[0]], points_[t[1]], points_[t[2]]) - q).squaredNorm();
         const std::int32_t id = triangleIds_[slot];
-        if (d2 < best.distanceSquared || (d2 == best.distanceSquared && id < best.triangle)) best = {d2, p, id};
+        const bool better = d2 < best || (d2 == best && id < bestId);
+        best = better ? d2 : best;
+        bestId = better ? id : bestId;
+        bestSlot = better ? slot : bestSlot;
       }
+      limit = best * kPruneSlack;
       continue;
     }
+    // Children near enough are pushed, the nearer last so that it is visited first.
     Pending near{pending.node + 1, boxDistanceSquared(nodes_[pending.node + 1], q)};
     Pending far{node.first, boxDistanceSquared(nodes_[node.first], q)};
     if (far.distanceSquared < near.distanceSquared) std::swap(near, far);
-    const double limit = best.distanceSquared * kPruneSlack;
     if (far.distanceSquared <= limit) stack[top++] = far;
     if (near.distanceSquared <= limit) stack[top++] = near;
   }
-  if (best.triangle == kNone) return {};
-  return best;
+  if (bestSlot < 0) return {};
+  const Triangle& t = slotTriangles_[bestSlot];
+  const Vec3 point = closestPoint(q, points_[t[0]], points_[t[1]], points_[t[2]]);
+  return {(point - q).squaredNorm(), point, bestId};
 }
 
 TriangleBvh::RayHit TriangleBvh::firstHit(const Vec3& origin, const Vec3& direction, double maxT) const {
