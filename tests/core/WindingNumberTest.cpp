@@ -73,8 +73,8 @@ TEST(WindingNumber, FastAgreesWithTheExactSumAndDecidesInsideOutside) {
       worst = std::max(worst, error);
       worstAccurate = std::max(worstAccurate, errorAccurate);
       sum += error;
-      // beta = 2 trades accuracy for speed: a few thousandths of a turn at worst; beta = 4
-      // is within a thousandth everywhere.
+      // beta = 2 trades accuracy for speed: under a thousandth of a turn on average, a few
+      // at worst; beta = 4 is within a thousandth everywhere.
       EXPECT_LT(error, 1e-2) << q.transpose();
       EXPECT_LT(errorAccurate, 1e-3) << q.transpose();
       if (std::sqrt(tree.closest(q).distanceSquared) > 1e-6 * diameter) {
@@ -159,6 +159,19 @@ TEST(WindingNumber, HalfAtTheMiddleOfAHole) {
   EXPECT_NEAR(wn(Vec3(0, 0, 5)), 0.0, 0.01);
   EXPECT_GT(wn(Vec3(0, 0, 0.6)), 0.5);
   EXPECT_LT(wn(Vec3(0, 0, 1.1)), 0.5);
+}
+
+TEST(WindingNumber, SolidAngleOfOneTriangle) {
+  // The triangle through the three unit points cuts off an octant: an eighth of a turn seen from
+  // the origin, positive since its normal (1, 1, 1) points away from it.
+  const Vec3 a(1, 0, 0), b(0, 1, 0), c(0, 0, 1);
+  EXPECT_NEAR(FastWindingNumber::triangleWinding(Vec3::Zero(), a, b, c), 0.125, 1e-15);
+  EXPECT_NEAR(FastWindingNumber::triangleWinding(Vec3::Zero(), a, c, b), -0.125, 1e-15);
+  // In the triangle's plane, and for a zero-area triangle, nothing.
+  EXPECT_EQ(FastWindingNumber::triangleWinding(Vec3(1, 1, -1), a, b, c), 0.0);
+  EXPECT_NEAR(FastWindingNumber::triangleWinding(Vec3(0.2, 0.3, 0.1), a, b, 0.5 * (a + b)), 0.0, 1e-15);
+  // Just behind its centre it fills half the view.
+  EXPECT_NEAR(FastWindingNumber::triangleWinding(Vec3::Constant(1.0 / 3 - 1e-9), a, b, c), 0.5, 1e-6);
 }
 
 TEST(WindingNumber, ZeroAreaTrianglesAndQueriesOnTheSurface) {

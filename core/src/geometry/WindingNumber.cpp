@@ -3,6 +3,8 @@
 #include <bimesh/core/Error.h>
 #include <bimesh/geometry/SpatialOrder.h>
 
+#include "geometry/HugePages.h"
+
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_invoke.h>
@@ -38,20 +40,22 @@ double solidAngle(const Vec3& q, const Vec3& a, const Vec3& b, const Vec3& c) {
   return 2.0 * std::atan2(h.im, h.re);
 }
 
-// The solid angles of a run of triangles. Two half angles in (-pi/2, pi/2) (positive real part)
-// add to less than pi, so their sum is the argument of the product: one atan2 for both.
-template <class Corners>
-double solidAngleSum(std::int32_t begin, std::int32_t end, const Vec3& q, Corners corners) {
+// The solid angles of a leaf's triangles. Two half angles in (-pi/2, pi/2) (positive real part)
+// add to less than pi, so their sum is the argument of the product: one atan2 for both (unless
+// the product, of the sixth power of lengths, leaves the range of doubles).
+double leafSolidAngle(const TriangleBvh& tree, std::int32_t begin, std::int32_t end, const Vec3& q) {
   double sum = 0;
   HalfAngle pending{0, 0};
   bool havePending = false;
   for (std::int32_t slot = begin; slot < end; ++slot) {
-    const auto c = corners(slot);
+    const auto c = tree.cornersAt(slot);
     const HalfAngle h = halfSolidAngle(q, c[0], c[1], c[2]);
     if (!(h.re > 0)) {
       sum += std::atan2(h.im, h.re);
     } else if (havePending) {
-      sum += std::atan2(pending.re * h.im + pending.im * h.re, pending.re * h.re - pending.im * h.im);
+      const double re = pending.re * h.re - pending.im * h.im, im = pending.re * h.im + pending.im * h.re;
+      const double size = std::abs(re) + std::abs(im);
+      sum += size > 1e-280 && size < 1e280 ? std::atan2(im, re) : std::atan2(pending.im, pending.re) + std::atan2(h.im, h.re);
       havePending = false;
     } else {
       pending = h;
@@ -92,7 +96,7 @@ struct FastWindingNumber::Cluster {
     Cluster c;
     Vec3 weighted = Vec3::Zero();
     for (std::int32_t slot = node.first; slot < node.first + node.count; ++slot) {
-      const auto& p = tree.cornersAt(slot);
+      const auto p = tree.cornersAt(slot);
       const Vec3 n = 0.5 * (p[1] - p[0]).cross(p[2] - p[0]);
       const double area = n.norm();
       c.area += area;
@@ -101,7 +105,7 @@ struct FastWindingNumber::Cluster {
     }
     c.centre = c.area > 0 ? Vec3(weighted / c.area) : node.box().center();
     for (std::int32_t slot = node.first; slot < node.first + node.count; ++slot) {
-      const auto& p = tree.cornersAt(slot);
+      const auto p = tree.cornersAt(slot);
       const Vec3 n = 0.5 * (p[1] - p[0]).cross(p[2] - p[0]);
       const Vec3 d[3] = {p[0] - c.centre, p[1] - c.centre, p[2] - c.centre};
       const Vec3 s = d[0] + d[1] + d[2];
@@ -130,6 +134,8 @@ struct FastWindingNumber::Cluster {
       }
       radiusViaChildren = std::max(radiusViaChildren, child->radius + e.norm());
     }
+    // Bounds of the farthest corner, a little above it: queries near the threshold visit the
+    // children, which makes the error smaller than with the exact radius.
     const double radiusViaBox = (box.min - c.centre).cwiseAbs().cwiseMax((box.max - c.centre).cwiseAbs()).norm();
     c.radius = std::min(radiusViaChildren, radiusViaBox);
     return c;
@@ -201,6 +207,7 @@ FastWindingNumber::Cluster FastWindingNumber::buildExpansions(std::int32_t index
 FastWindingNumber::FastWindingNumber(const std::vector<Vec3>& points, const std::vector<Triangle>& triangles,
                                      double beta)
     : tree_(points, triangles), beta_(beta) {
+  detail::reserveHuge(expansions_, tree_.nodes().size());
   expansions_.resize(tree_.nodes().size());
   if (!tree_.empty()) buildExpansions(0, 0);
 }
@@ -220,7 +227,7 @@ double FastWindingNumber::operator()(const Vec3& q) const {
     if (r2 > beta2 * e.radiusSquared) {
       sum += farSolidAngle(e, r, r2);
     } else if (e.count > 0) {
-      sum += solidAngleSum(e.first, e.first + e.count, q, [this](std::int32_t slot) { return tree_.cornersAt(slot); });
+      sum += leafSolidAngle(tree_, e.first, e.first + e.count, q);
     } else {
       stack[top++] = e.first;
       stack[top++] = index + 1;

@@ -18,9 +18,9 @@ namespace bimesh {
 class FastWindingNumber {
 public:
   // A cluster of triangles is expanded instead of visited when the query is farther than beta
-  // times its radius from its centre. With the paper's 2 the error is about 5e-4 of a turn on
-  // average and a few 1e-3 at worst, far below what an inside/outside decision needs; 4 keeps
-  // it under 1e-3 everywhere, at two to three times the cost.
+  // times its radius (a bound of its farthest corner) from its centre. With the paper's 2 the
+  // error is about 5e-4 of a turn on average and a few 1e-3 at worst, far below what an
+  // inside/outside decision needs; 4 keeps it under 1e-3 everywhere, at several times the cost.
   explicit FastWindingNumber(const std::vector<Vec3>& points, const std::vector<Triangle>& triangles,
                              double beta = 2.0);
 
