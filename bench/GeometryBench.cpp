@@ -21,7 +21,9 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <random>
 
@@ -68,16 +70,27 @@ std::vector<Vec3> nearSurface(const TriangleArrays& a, double edge, std::size_t 
   return out;
 }
 
-double seconds(const std::function<void()>& work) {
-  const auto start = std::chrono::steady_clock::now();
-  work();
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+// Wall and process CPU time of the best of a few runs: the machine may be shared, and a
+// single-threaded run's CPU time is what one core gives when nothing else competes for it.
+struct Timing {
+  double wall = 0, cpu = 0;
+};
+
+double cpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
 }
 
-// Best of a few runs, as the machine is shared.
-double bestOf(int runs, const std::function<void()>& work) {
-  double best = seconds(work);
-  for (int r = 1; r < runs; ++r) best = std::min(best, seconds(work));
+Timing bestOf(int runs, const std::function<void()>& work) {
+  Timing best{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
+  for (int r = 0; r < runs; ++r) {
+    const auto wall = std::chrono::steady_clock::now();
+    const double cpu = cpuSeconds();
+    work();
+    best.wall = std::min(best.wall, std::chrono::duration<double>(std::chrono::steady_clock::now() - wall).count());
+    best.cpu = std::min(best.cpu, cpuSeconds() - cpu);
+  }
   return best;
 }
 
@@ -101,73 +114,80 @@ bool sameTree(const TriangleBvh& a, const TriangleBvh& b) {
 int main(int argc, char** argv) {
   const std::size_t requested = argc > 1 ? std::strtoull(argv[1], nullptr, 10) : 1000000;
   const int cores = tbb::info::default_concurrency();
+  double load[1] = {0};
+  getloadavg(load, 1);
   double edge = 0;
   const TriangleArrays mesh = noisyTorus(requested, edge);
-  std::printf("noisy torus: %zu triangles, %zu points, %d threads\n", mesh.triangles.size(), mesh.points.size(), cores);
+  std::printf("noisy torus: %zu triangles, %zu points; %d threads; load average %.1f when started\n",
+              mesh.triangles.size(), mesh.points.size(), cores, load[0]);
+  std::printf("(per core: a single-threaded run, by its CPU time and by wall time)\n");
   bool deterministic = true;
 
-  TriangleBvh tree;
-  const double buildAll = bestOf(3, [&] { tree = TriangleBvh(mesh.points, mesh.triangles); });
-  TriangleBvh serialTree;
-  const double buildOne = withThreads(1, [&] { return bestOf(3, [&] { serialTree = TriangleBvh(mesh.points, mesh.triangles); }); });
+  TriangleBvh tree, serialTree;
+  const Timing buildAll = bestOf(3, [&] { tree = TriangleBvh(mesh.points, mesh.triangles); });
+  const Timing buildOne = withThreads(1, [&] { return bestOf(3, [&] { serialTree = TriangleBvh(mesh.points, mesh.triangles); }); });
   deterministic &= sameTree(tree, serialTree);
-  std::printf("bvh build:           %.3f s (%d threads), %.3f s (1 thread), %zu nodes\n", buildAll, cores, buildOne,
-              tree.nodes().size());
+  std::printf("bvh build:           %.3f s on %d threads; one core %.3f s (CPU), %.3f s (wall); %zu nodes\n",
+              buildAll.wall, cores, buildOne.cpu, buildOne.wall, tree.nodes().size());
 
   // Narrow-band grid nodes come in blocks of neighbours: the Morton order of the queries stands
   // for that; the random order is the worst case.
   const std::vector<Vec3> queries = nearSurface(mesh, edge, 1000000);
   std::vector<Vec3> coherent;
   for (std::uint32_t i : mortonOrder(queries)) coherent.push_back(queries[i]);
-  auto closestRate = [&](const std::vector<Vec3>& qs, std::vector<double>& d2, int threads) {
+  auto closestTiming = [&](const std::vector<Vec3>& qs, std::vector<double>& d2, int threads) {
     return withThreads(threads, [&] {
-      return double(qs.size()) / bestOf(3, [&] {
+      return bestOf(3, [&] {
         tbb::parallel_for(tbb::blocked_range<std::size_t>(0, qs.size(), 1024), [&](const auto& r) {
           for (std::size_t i = r.begin(); i < r.end(); ++i) d2[i] = tree.closest(qs[i]).distanceSquared;
         });
       });
     });
   };
+  const double n = double(queries.size());
   std::vector<double> d2(queries.size()), d2Serial(queries.size()), d2Random(queries.size());
-  const double closestOne = closestRate(coherent, d2Serial, 1), closestAll = closestRate(coherent, d2, cores);
-  const double closestRandom = closestRate(queries, d2Random, 1);
+  const Timing closestOne = closestTiming(coherent, d2Serial, 1), closestAll = closestTiming(coherent, d2, cores);
+  const Timing closestRandom = closestTiming(queries, d2Random, 1);
   deterministic &= d2 == d2Serial;
-  std::printf("closest point:       %.2f M queries/s per core, %.2f M/s on %d threads (%zu near-surface queries, "
-              "Morton order); %.2f M/s per core in random order\n",
-              1e-6 * closestOne, 1e-6 * closestAll, cores, queries.size(), 1e-6 * closestRandom);
+  std::printf("closest point:       %.0f k near-surface queries in Morton order: one core %.2f M/s (CPU), %.2f M/s (wall); "
+              "%.2f M/s on %d threads; in random order %.2f M/s (CPU) per core\n",
+              1e-3 * n, 1e-6 * n / closestOne.cpu, 1e-6 * n / closestOne.wall, 1e-6 * n / closestAll.wall, cores,
+              1e-6 * n / closestRandom.cpu);
 
   std::unique_ptr<FastWindingNumber> wn;
-  const double wnBuild = bestOf(3, [&] { wn = std::make_unique<FastWindingNumber>(mesh.points, mesh.triangles); });
+  const Timing wnBuild = bestOf(3, [&] { wn = std::make_unique<FastWindingNumber>(mesh.points, mesh.triangles); });
   // evaluate() runs the queries in Morton order itself.
   const std::vector<Vec3> wnQueries(queries.begin(), queries.begin() + std::ptrdiff_t(queries.size() / 4));
+  const double m = double(wnQueries.size());
   std::vector<double> w, wSerial;
-  const double wnOne = withThreads(1, [&] {
+  const Timing wnOne = withThreads(1, [&] {
     const FastWindingNumber serial(mesh.points, mesh.triangles);
     return bestOf(2, [&] { serial.evaluate(wnQueries, wSerial); });
   });
-  const double wnAll = bestOf(2, [&] { wn->evaluate(wnQueries, w); });
+  const Timing wnAll = bestOf(2, [&] { wn->evaluate(wnQueries, w); });
   deterministic &= w == wSerial;
-  std::printf("winding number:      %.3f s build, %.0f k queries/s per core, %.0f k/s on %d threads (%zu queries)\n",
-              wnBuild, 1e-3 * double(wnQueries.size()) / wnOne, 1e-3 * double(wnQueries.size()) / wnAll, cores,
-              wnQueries.size());
   std::size_t inside = 0;
   for (double x : w) inside += x > 0.5;
-  std::printf("                     %zu of %zu near-surface queries inside\n", inside, w.size());
+  std::printf("winding number:      build %.3f s on %d threads; %.0f k near-surface queries (%zu inside): one core "
+              "%.0f k/s (CPU), %.0f k/s (wall); %.0f k/s on %d threads\n",
+              wnBuild.wall, cores, 1e-3 * m, inside, 1e-3 * m / wnOne.cpu, 1e-3 * m / wnOne.wall, 1e-3 * m / wnAll.wall,
+              cores);
 
-  std::vector<std::pair<std::int32_t, std::int32_t>> pairs;
-  const double selfAll = seconds([&] { pairs = findSelfIntersections(mesh.points, mesh.triangles); });
-  const auto pairsSerial = withThreads(1, [&] { return findSelfIntersections(mesh.points, mesh.triangles); });
+  std::vector<std::pair<std::int32_t, std::int32_t>> pairs, pairsSerial;
+  const Timing selfAll = bestOf(1, [&] { pairs = findSelfIntersections(mesh.points, mesh.triangles); });
+  const Timing selfOne = withThreads(1, [&] { return bestOf(1, [&] { pairsSerial = findSelfIntersections(mesh.points, mesh.triangles); }); });
   deterministic &= pairs == pairsSerial;
-  std::printf("self-intersections:  %.3f s on %d threads (tree included), %zu pairs\n", selfAll, cores, pairs.size());
+  std::printf("self-intersections:  %.3f s on %d threads, one core %.3f s (CPU) (tree included); %zu pairs\n",
+              selfAll.wall, cores, selfOne.cpu, pairs.size());
 
   TriangleArrays scaled = mesh;
   for (Vec3& p : scaled.points) p *= 1.001;
-  SurfaceDistanceResult distance;
-  const double distanceAll = seconds([&] { distance = surfaceDistance(mesh, scaled); });
-  const SurfaceDistanceResult distanceSerial = withThreads(1, [&] { return surfaceDistance(mesh, scaled); });
+  SurfaceDistanceResult distance, distanceSerial;
+  const Timing distanceAll = bestOf(1, [&] { distance = surfaceDistance(mesh, scaled); });
+  withThreads(1, [&] { distanceSerial = surfaceDistance(mesh, scaled); });
   deterministic &= distance.hausdorff == distanceSerial.hausdorff && distance.mean == distanceSerial.mean;
-  std::printf("surface distance:    %.3f s on %d threads (2 trees, 2 x %zu samples), hausdorff %.3g, mean %.3g\n",
-              distanceAll, cores, std::size_t(100000) + mesh.points.size(), distance.hausdorff, distance.mean);
+  std::printf("surface distance:    %.3f s on %d threads (2 trees, 2 x %zu samples); hausdorff %.3g, mean %.3g\n",
+              distanceAll.wall, cores, std::size_t(100000) + mesh.points.size(), distance.hausdorff, distance.mean);
 
   std::printf("1 thread and %d threads agree bit for bit: %s\n", cores, deterministic ? "yes" : "NO");
   return deterministic ? 0 : 1;
