@@ -1,7 +1,8 @@
 #pragma once
 // Two-sided distance between triangle surfaces, measured as meshcheck measures it: each surface
 // is sampled (area-weighted random points plus every vertex) and every sample's exact distance
-// to the other surface is taken. Deterministic for a seed, whatever the thread count.
+// to the other surface is taken. Deterministic for a seed, whatever the thread count (the
+// random numbers are this library's, not numpy's: values agree with meshcheck statistically).
 
 #include <bimesh/core/Geometry.h>
 #include <bimesh/mesh/SurfaceMesh.h>

@@ -25,7 +25,8 @@ public:
                              double beta = 2.0);
 
   double operator()(const Vec3& q) const;
-  // out[i] = (*this)(queries[i]), in parallel.
+  // out[i] = (*this)(queries[i]), bit for bit, in parallel and in Morton order (neighbouring
+  // queries share most of their tree walk, which then stays in cache).
   void evaluate(const std::vector<Vec3>& queries, std::vector<double>& out) const;
 
   // The sum of every triangle's solid angle over 4 pi: the reference the fast value approximates.
@@ -43,6 +44,7 @@ private:
   //   (r.n + t) / R^3 - (3 r'Qr + 1.5 h.r) / R^5 + 7.5 d(r) / R^7
   // (Taylor expansion of the dipole kernel to second order; n, t, Q, h and the cubic d(r) come
   // from the triangles' area-weighted normals and first and second moments).
+  //
   // Two cache lines: what every visit reads (where the node is and its tree links), then the
   // moments that only far nodes need.
   struct alignas(64) Expansion {
