@@ -152,8 +152,8 @@ public:
     const std::int32_t mid = split.mid;
     if (end - begin > kParallelRange) {
       std::vector<TriangleBvh::Node> left, right;
-      detail::reserveHuge(left, 2 * std::size_t(mid - begin));  // at most this many
-      detail::reserveHuge(right, 2 * std::size_t(end - mid));
+      detail::reserveHuge(left, std::size_t(mid - begin));  // about three times what is needed
+      detail::reserveHuge(right, std::size_t(end - mid));
       tbb::parallel_invoke([&] { build(begin, mid, depth + 1, split.left, left); },
                            [&] { build(mid, end, depth + 1, split.right, right); });
       append(left, out);
@@ -412,7 +412,7 @@ TriangleBvh::TriangleBvh(const std::vector<Vec3>& points, const std::vector<Tria
         a.extend(b);
         return a;
       });
-  detail::reserveHuge(nodes_, 2 * std::size_t(n));  // address space only: pages are touched as nodes come
+  detail::reserveHuge(nodes_, std::size_t(n));  // about three times what is needed; pages are touched as nodes come
   Builder builder(items.get());
   builder.build(0, n, 0, builder.boundsOf(0, n), nodes_);
 
