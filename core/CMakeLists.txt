@@ -26,6 +26,10 @@ add_library(bimesh_core SHARED
   src/remesh/SignedDistance.cpp
   src/remesh/SurfaceImprove.cpp
   src/remesh/Remesh.cpp
+  src/tet/Octree.cpp
+  src/tet/BccLattice.cpp
+  src/tet/MarchingTets.cpp
+  src/tet/TetGenerate.cpp
   src/io/IoUtil.cpp
   src/io/MeshIO.cpp
   src/io/FormatOff.cpp

@@ -2,3 +2,4 @@
 add_subdirectory(quality)
 add_subdirectory(convert)
 add_subdirectory(remesh)
+add_subdirectory(tetgen)

@@ -33,7 +33,8 @@ add_executable(bimesh_core_tests
   core/ParamTest.cpp core/ProgressTest.cpp core/RunnerTest.cpp core/QualityTest.cpp core/SurfaceMeshTest.cpp
   core/IoRoundTripTest.cpp core/IoBadFileTest.cpp core/PipelineTest.cpp
   core/GeometryBvhTest.cpp core/WindingNumberTest.cpp core/SelfIntersectionTest.cpp core/SurfaceDistanceTest.cpp
-  remesh/MarchingCubesTest.cpp remesh/SignedDistanceTest.cpp remesh/RemeshTest.cpp)
+  remesh/MarchingCubesTest.cpp remesh/SignedDistanceTest.cpp remesh/RemeshTest.cpp
+  tet/TetGenerateTest.cpp)
 target_link_libraries(bimesh_core_tests PRIVATE bimesh_test_support GTest::gtest_main bimesh_warnings)
 
 add_executable(bimesh_host_tests plugins/PluginHostTest.cpp cli/CliTest.cpp)

@@ -1,0 +1,1 @@
+bimesh_add_plugin(tetgen SOURCES TetGenPlugin.h TetGenPlugin.cpp tetgen.json)
