@@ -141,12 +141,12 @@ struct FastWindingNumber::Cluster {
     return c;
   }
 
-  Expansion expansion() const {
+  Expansion expansion(double beta) const {
     Expansion e;
     e.centre = centre;
-    const double radiusSquared = radius * radius;
-    e.radiusSquared = float(radiusSquared);
-    if (double(e.radiusSquared) < radiusSquared) e.radiusSquared = std::nextafter(e.radiusSquared, INFINITY);
+    const double farSquared = beta * beta * radius * radius;
+    e.farSquared = float(farSquared);
+    if (double(e.farSquared) < farSquared) e.farSquared = std::nextafter(e.farSquared, INFINITY);
     for (int i = 0; i < 3; ++i) e.normal[i] = float(normal[i]);
     e.trace = float(first.trace());
     const Eigen::Matrix3d q = 0.5 * (first + first.transpose());
@@ -198,7 +198,7 @@ FastWindingNumber::Cluster FastWindingNumber::buildExpansions(std::int32_t index
     cluster = Cluster::merged(left, right, node.box());
   }
   Expansion& e = expansions_[index];
-  e = cluster.expansion();
+  e = cluster.expansion(beta_);
   e.first = node.first;
   e.count = node.count;
   return cluster;
@@ -214,7 +214,6 @@ FastWindingNumber::FastWindingNumber(const std::vector<Vec3>& points, const std:
 
 double FastWindingNumber::operator()(const Vec3& q) const {
   if (tree_.empty()) return 0.0;
-  const double beta2 = beta_ * beta_;
   double sum = 0;
   std::int32_t stack[TriangleBvh::kMaxDepth + 1];
   int top = 0;
@@ -224,7 +223,7 @@ double FastWindingNumber::operator()(const Vec3& q) const {
     const Expansion& e = expansions_[index];
     const Vec3 r = e.centre - q;
     const double r2 = r.squaredNorm();
-    if (r2 > beta2 * e.radiusSquared) {
+    if (r2 > e.farSquared) {
       sum += farSolidAngle(e, r, r2);
     } else if (e.count > 0) {
       sum += leafSolidAngle(tree_, e.first, e.first + e.count, q);

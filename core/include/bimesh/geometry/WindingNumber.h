@@ -49,8 +49,8 @@ private:
   // moments that only far nodes need.
   struct alignas(64) Expansion {
     Vec3 centre = Vec3::Zero();
-    float radiusSquared = 0;  // rounded up: every corner is within its root of the centre
-    std::int32_t first = 0;   // as TriangleBvh::Node
+    float farSquared = 0;    // (beta radius)^2 rounded up: expanded for queries farther than its root
+    std::int32_t first = 0;  // as TriangleBvh::Node
     std::int32_t count = 0;
     std::array<float, 3> normal{};
     float trace = 0;
