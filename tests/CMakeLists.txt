@@ -34,7 +34,7 @@ add_executable(bimesh_core_tests
   core/IoRoundTripTest.cpp core/IoBadFileTest.cpp core/PipelineTest.cpp
   core/GeometryBvhTest.cpp core/WindingNumberTest.cpp core/SelfIntersectionTest.cpp core/SurfaceDistanceTest.cpp
   remesh/MarchingCubesTest.cpp remesh/SignedDistanceTest.cpp remesh/RemeshTest.cpp
-  tet/TetGenerateTest.cpp)
+  tet/TetGenerateTest.cpp tet/TetSmoothTest.cpp)
 target_link_libraries(bimesh_core_tests PRIVATE bimesh_test_support GTest::gtest_main bimesh_warnings)
 
 add_executable(bimesh_host_tests plugins/PluginHostTest.cpp cli/CliTest.cpp)

@@ -1,0 +1,791 @@
+#include <bimesh/core/Error.h>
+#include <bimesh/geometry/SurfaceDistance.h>
+#include <bimesh/quality/Quality.h>
+#include <bimesh/tet/TetSmooth.h>
+
+#include <tbb/parallel_for.h>
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <unordered_map>
+
+namespace bimesh {
+namespace {
+
+constexpr double kDeg = 180.0 / M_PI;
+
+double signedVolume(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
+  return (b - a).cross(c - a).dot(d - a) / 6.0;
+}
+
+// Cosines of the extreme dihedral angles of a tet: the largest cosine is the smallest angle.
+struct CosRange {
+  double maxCos = -1, minCos = 1;
+};
+
+void dihedralCosines(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, CosRange& r) {
+  const Vec3* p[4] = {&a, &b, &c, &d};
+  Vec3 n[4];
+  for (int i = 0; i < 4; ++i) {
+    const Vec3& x = *p[kTetFaceVertices[i][0]];
+    const Vec3 m = (*p[kTetFaceVertices[i][1]] - x).cross(*p[kTetFaceVertices[i][2]] - x);
+    const double len = m.norm();
+    n[i] = len > 0 ? Vec3(m / len) : Vec3::Zero();
+  }
+  static constexpr int kOpposite[6][2] = {{2, 3}, {1, 3}, {1, 2}, {0, 3}, {0, 2}, {0, 1}};
+  for (const auto& o : kOpposite) {
+    const double c = -n[o[0]].dot(n[o[1]]);
+    r.maxCos = std::max(r.maxCos, c);
+    r.minCos = std::min(r.minCos, c);
+  }
+}
+
+std::uint64_t faceKey(std::int32_t a, std::int32_t b, std::int32_t c) {
+  std::int32_t v[3] = {a, b, c};
+  std::sort(v, v + 3);
+  return (std::uint64_t(v[0]) << 42) ^ (std::uint64_t(v[1]) << 21) ^ std::uint64_t(v[2]);
+}
+std::uint64_t edgeKey(std::int32_t a, std::int32_t b) {
+  if (a > b) std::swap(a, b);
+  return (std::uint64_t(std::uint32_t(a)) << 32) | std::uint32_t(b);
+}
+
+// The mesh being improved: tets that can be added and removed, with vertex -> tet lists.
+class WorkMesh {
+public:
+  explicit WorkMesh(const TetMesh& m) : points(m.points), tets(m.tets), regions(m.regions), alive(m.tets.size(), 1) {
+    if (regions.empty()) regions.assign(tets.size(), kRegionInside);
+    around.resize(points.size());
+    for (std::size_t t = 0; t < tets.size(); ++t)
+      for (auto v : tets[t]) around[v].push_back(std::int32_t(t));
+  }
+  std::vector<Vec3> points;
+  std::vector<Tet> tets;
+  std::vector<std::int32_t> regions;
+  std::vector<char> alive;
+  std::vector<std::vector<std::int32_t>> around;
+
+  void remove(std::int32_t t) {
+    alive[t] = 0;
+    for (auto v : tets[t]) {
+      auto& a = around[v];
+      a.erase(std::find(a.begin(), a.end(), t));
+    }
+  }
+  std::int32_t add(const Tet& t, std::int32_t region) {
+    const std::int32_t id = std::int32_t(tets.size());
+    tets.push_back(t);
+    regions.push_back(region);
+    alive.push_back(1);
+    for (auto v : t) around[v].push_back(id);
+    return id;
+  }
+  // Tets holding all of the given vertices.
+  std::vector<std::int32_t> holding(std::initializer_list<std::int32_t> vs) const {
+    std::vector<std::int32_t> out;
+    const std::int32_t first = *vs.begin();
+    for (std::int32_t t : around[first]) {
+      bool all = true;
+      for (std::int32_t v : vs)
+        if (std::find(tets[t].begin(), tets[t].end(), v) == tets[t].end()) all = false;
+      if (all) out.push_back(t);
+    }
+    return out;
+  }
+  TetMesh toMesh(const TetMesh& original) const {
+    TetMesh m;
+    m.points = points;
+    m.faces = original.faces;
+    m.faceMarkers = original.faceMarkers;
+    for (std::size_t t = 0; t < tets.size(); ++t) {
+      if (!alive[t]) continue;
+      m.tets.push_back(tets[t]);
+      m.regions.push_back(regions[t]);
+    }
+    if (original.regions.empty()) m.regions.clear();
+    return m;
+  }
+};
+
+enum class VertexKind : std::uint8_t { Inner, Surface, Crease, Corner };
+
+// The boundary and interface of the mesh as it was: faces, the kind of each vertex, its original
+// fan (for projecting back) and crease neighbours.
+struct Boundary {
+  std::vector<TetFace> faces;
+  std::vector<std::int32_t> markers;
+  std::vector<VertexKind> kind;
+  std::vector<std::vector<std::int32_t>> fan;  // surface faces around each vertex
+  std::vector<std::pair<std::int32_t, std::int32_t>> creaseNeighbours;
+  std::vector<Vec3> original;                   // positions at the start
+  // For each smooth boundary vertex, a quadratic height field fitted to its original ring: the
+  // smooth surface the polyhedral boundary samples. Projecting onto it (rather than onto the flat
+  // faces, which lie inside a convex surface) keeps the volume.
+  struct Patch {
+    Vec3 origin, u, w, n;
+    double c[6] = {0, 0, 0, 0, 0, 0};  // z = c0 x^2 + c1 xy + c2 y^2 + c3 x + c4 y + c5
+    bool valid = false;
+  };
+  std::vector<Patch> patches;
+  // How far each boundary vertex may slide from where it was: a share of its shortest boundary
+  // edge, so its faces never stretch across the bumps of the boundary.
+  std::vector<double> maxSlide;
+  std::unordered_map<std::uint64_t, char> faceSet;  // boundary and interface faces
+  std::unordered_map<std::uint64_t, char> edgeSet;  // their edges
+};
+
+Boundary findBoundary(const TetMesh& m, double featureAngle) {
+  Boundary b;
+  b.original = m.points;
+  const auto nb = tetNeighbors(m);
+  std::unordered_map<std::uint64_t, std::int32_t> givenMarkers;
+  for (std::size_t f = 0; f < m.faces.size(); ++f) givenMarkers[faceKey(m.faces[f][0], m.faces[f][1], m.faces[f][2])] = m.faceMarkers[f];
+  for (std::size_t t = 0; t < m.tets.size(); ++t)
+    for (int i = 0; i < 4; ++i) {
+      const std::int32_t o = nb[t][i];
+      if (o >= 0 && m.region(o) == m.region(t)) continue;
+      if (o >= 0 && m.region(t) > m.region(o)) continue;  // an interface face, taken once
+      const Tet& k = m.tets[t];
+      const TetFace f{k[kTetFaceVertices[i][0]], k[kTetFaceVertices[i][1]], k[kTetFaceVertices[i][2]]};
+      b.faces.push_back(f);
+      const auto it = givenMarkers.find(faceKey(f[0], f[1], f[2]));
+      b.markers.push_back(it != givenMarkers.end() ? it->second : (o >= 0 ? kMarkerStructureSurface : kMarkerStructureSurface));
+      b.faceSet[faceKey(f[0], f[1], f[2])] = 1;
+    }
+  b.kind.assign(m.points.size(), VertexKind::Inner);
+  b.fan.resize(m.points.size());
+  b.creaseNeighbours.assign(m.points.size(), {-1, -1});
+  std::unordered_map<std::uint64_t, std::vector<std::int32_t>> edgeFaces;
+  for (std::size_t f = 0; f < b.faces.size(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      b.fan[b.faces[f][k]].push_back(std::int32_t(f));
+      b.kind[b.faces[f][k]] = VertexKind::Surface;
+      const std::uint64_t e = edgeKey(b.faces[f][k], b.faces[f][(k + 1) % 3]);
+      edgeFaces[e].push_back(std::int32_t(f));
+      b.edgeSet[e] = 1;
+    }
+  auto normal = [&](std::int32_t f) {
+    const TetFace& t = b.faces[f];
+    return (m.points[t[1]] - m.points[t[0]]).cross(m.points[t[2]] - m.points[t[0]]).normalized();
+  };
+  const double cosFeature = std::cos(featureAngle / kDeg);
+  std::vector<int> creaseDegree(m.points.size(), 0);
+  for (const auto& [e, faces] : edgeFaces) {
+    bool crease = faces.size() != 2;
+    if (!crease) {
+      crease = b.markers[faces[0]] != b.markers[faces[1]];
+      // Faces of one sheet meet with opposite orientation along a shared edge; compare normals.
+      if (!crease) crease = normal(faces[0]).dot(normal(faces[1])) < cosFeature;
+    }
+    if (!crease) continue;
+    const std::int32_t u = std::int32_t(e >> 32), v = std::int32_t(e & 0xffffffffu);
+    for (auto [x, y] : {std::pair{u, v}, std::pair{v, u}}) {
+      ++creaseDegree[x];
+      auto& cn = b.creaseNeighbours[x];
+      (cn.first < 0 ? cn.first : cn.second) = y;
+    }
+  }
+  for (std::size_t v = 0; v < m.points.size(); ++v) {
+    if (creaseDegree[v] == 2) b.kind[v] = VertexKind::Crease;
+    else if (creaseDegree[v] > 0) b.kind[v] = VertexKind::Corner;
+  }
+  b.maxSlide.assign(m.points.size(), 0.0);
+  for (const TetFace& f : b.faces)
+    for (int k = 0; k < 3; ++k) {
+      const double len = (m.points[f[k]] - m.points[f[(k + 1) % 3]]).norm();
+      for (auto v : {f[k], f[(k + 1) % 3]})
+        b.maxSlide[v] = b.maxSlide[v] == 0.0 ? 0.2 * len : std::min(b.maxSlide[v], 0.2 * len);
+    }
+  b.patches.resize(m.points.size());
+  for (std::size_t v = 0; v < m.points.size(); ++v) {
+    if (b.kind[v] != VertexKind::Surface) continue;
+    Boundary::Patch& p = b.patches[v];
+    std::vector<std::int32_t> ring;
+    Vec3 n = Vec3::Zero();
+    for (std::int32_t f : b.fan[v]) {
+      const TetFace& t = b.faces[f];
+      n += (m.points[t[1]] - m.points[t[0]]).cross(m.points[t[2]] - m.points[t[0]]);
+      for (auto u : t)
+        if (std::size_t(u) != v && std::find(ring.begin(), ring.end(), u) == ring.end()) ring.push_back(u);
+    }
+    if (ring.size() < 5 || n.norm() == 0) continue;
+    p.origin = m.points[v];
+    p.n = n.normalized();
+    p.u = p.n.unitOrthogonal();
+    p.w = p.n.cross(p.u);
+    // Least squares through the ring; the height at the vertex itself is kept at zero.
+    Eigen::MatrixXd A(ring.size(), 5);
+    Eigen::VectorXd z(ring.size());
+    for (std::size_t k = 0; k < ring.size(); ++k) {
+      const Vec3 d = m.points[ring[k]] - p.origin;
+      const double x = d.dot(p.u), y = d.dot(p.w);
+      A.row(k) << x * x, x * y, y * y, x, y;
+      z[k] = d.dot(p.n);
+    }
+    const Eigen::VectorXd c = A.colPivHouseholderQr().solve(z);
+    if (!c.allFinite()) continue;
+    for (int k = 0; k < 5; ++k) p.c[k] = c[k];
+    p.valid = true;
+  }
+  return b;
+}
+
+// The star of a vertex: its tets' other three vertices, oriented so that (x, a, b, c) is positive.
+struct Star {
+  std::vector<std::array<std::int32_t, 3>> faces;
+};
+
+Star starOf(const WorkMesh& w, std::int32_t v) {
+  Star s;
+  for (std::int32_t t : w.around[v]) {
+    const Tet& k = w.tets[t];
+    int i = 0;
+    while (k[i] != v) ++i;
+    // The face opposite v in the order that makes (v, a, b, c) positive.
+    const auto& f = kTetFaceVertices[i];
+    s.faces.push_back({k[f[0]], k[f[1]], k[f[2]]});
+  }
+  return s;
+}
+
+struct StarQuality {
+  bool valid = true;
+  double maxCos = -1, minCos = 1;
+};
+
+StarQuality starQuality(const WorkMesh& w, const Star& s, const Vec3& x) {
+  StarQuality q;
+  CosRange r;
+  for (const auto& f : s.faces) {
+    const Vec3 &a = w.points[f[0]], &b = w.points[f[1]], &c = w.points[f[2]];
+    const double vol = signedVolume(x, a, b, c);
+    const double len = std::max({(a - x).squaredNorm(), (b - x).squaredNorm(), (c - x).squaredNorm()});
+    if (!(vol > 1e-12 * len * std::sqrt(len))) q.valid = false;
+    dihedralCosines(x, a, b, c, r);
+  }
+  q.maxCos = r.maxCos;
+  q.minCos = r.minCos;
+  return q;
+}
+
+// The ODT energy of the star with the vertex at x (x0 its current place): interpolation error of
+// |y - x0|^2 over the star's tets.
+double odtEnergy(const WorkMesh& w, const Star& s, const Vec3& x0, const Vec3& x) {
+  const Vec3 X = x - x0;
+  double e = 0;
+  for (const auto& f : s.faces) {
+    const Vec3 v[3] = {w.points[f[0]] - x0, w.points[f[1]] - x0, w.points[f[2]] - x0};
+    const double vol = signedVolume(X, v[0], v[1], v[2]);
+    const double sq = X.squaredNorm() + v[0].squaredNorm() + v[1].squaredNorm() + v[2].squaredNorm();
+    const Vec3 sum = X + v[0] + v[1] + v[2];
+    e += vol * (sq / 4.0 - (sq + sum.squaredNorm()) / 20.0);
+  }
+  return e;
+}
+
+Vec3 closestOnSegment(const Vec3& p, const Vec3& a, const Vec3& b) {
+  const Vec3 d = b - a;
+  const double t = std::clamp((p - a).dot(d) / std::max(d.squaredNorm(), 1e-300), 0.0, 1.0);
+  return a + t * d;
+}
+
+Vec3 closestOnTriangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
+  // Projection when inside, else the nearest edge point.
+  const Vec3 n = (b - a).cross(c - a);
+  const double nn = n.squaredNorm();
+  if (nn > 0) {
+    const Vec3 q = p - n * (n.dot(p - a) / nn);
+    const double u = (b - q).cross(c - q).dot(n), v = (c - q).cross(a - q).dot(n), w = (a - q).cross(b - q).dot(n);
+    if (u >= 0 && v >= 0 && w >= 0) return q;
+  }
+  Vec3 best = closestOnSegment(p, a, b);
+  for (const Vec3& q : {closestOnSegment(p, b, c), closestOnSegment(p, c, a)})
+    if ((q - p).squaredNorm() < (best - p).squaredNorm()) best = q;
+  return best;
+}
+
+class Smoother {
+public:
+  Smoother(WorkMesh& w, const Boundary& b, const TetSmoothOptions& o, double maxDeviation)
+      : w_(w), b_(b), o_(o), maxDeviation_(maxDeviation) {}
+
+  // Back onto the original boundary: the smooth patch fitted to the vertex's original ring (or its
+  // original fan), or its original crease.
+  Vec3 projectBack(std::int32_t v, const Vec3& target) const {
+    Vec3 x = target;
+    const Vec3 slide = x - b_.original[v];
+    if (slide.norm() > b_.maxSlide[v]) x = b_.original[v] + slide * (b_.maxSlide[v] / slide.norm());
+    if (b_.kind[v] == VertexKind::Crease) {
+      const auto [a, c] = b_.creaseNeighbours[v];
+      const Vec3 p1 = closestOnSegment(x, b_.original[a], b_.original[v]);
+      const Vec3 p2 = closestOnSegment(x, b_.original[v], b_.original[c]);
+      return (p1 - x).squaredNorm() < (p2 - x).squaredNorm() ? p1 : p2;
+    }
+    const Vec3 onFan = closestOnFan(v, x);
+    if (const Boundary::Patch& p = b_.patches[v]; p.valid) {
+      const Vec3 d = x - p.origin;
+      const double u = d.dot(p.u), w = d.dot(p.w);
+      const double z = p.c[0] * u * u + p.c[1] * u * w + p.c[2] * w * w + p.c[3] * u + p.c[4] * w;
+      const Vec3 onPatch = p.origin + u * p.u + w * p.w + z * p.n;
+      // Where the patch strays from the faces (a bumpy boundary), stay near the faces.
+      const double off = (onPatch - onFan).norm();
+      return off <= maxDeviation_ ? onPatch : Vec3(onFan + (onPatch - onFan) * (maxDeviation_ / off));
+    }
+    return onFan;
+  }
+
+  Vec3 closestOnFan(std::int32_t v, const Vec3& x) const {
+    Vec3 best = x;
+    double bestD = 1e300;
+    for (std::int32_t f : b_.fan[v]) {
+      const TetFace& t = b_.faces[f];
+      const Vec3 q = closestOnTriangle(x, b_.original[t[0]], b_.original[t[1]], b_.original[t[2]]);
+      const double d = (q - x).squaredNorm();
+      if (d < bestD) {
+        bestD = d;
+        best = q;
+      }
+    }
+    return best;
+  }
+
+  // The ODT target of vertex v (unvalidated); returns false when it has none.
+  bool target(std::int32_t v, const Star& s, Vec3& out) const {
+    const Vec3 x0 = w_.points[v];
+    switch (b_.kind[v]) {
+      case VertexKind::Corner: return false;
+      case VertexKind::Inner: {
+        if (!o_.moveInner) return false;
+        Vec3 num = Vec3::Zero();
+        double vol = 0;
+        for (const auto& f : s.faces) {
+          const Vec3 &a = w_.points[f[0]], &b = w_.points[f[1]], &c = w_.points[f[2]];
+          // Area vector of the opposite face pointing into the tet (towards x0).
+          Vec3 area = 0.5 * (b - a).cross(c - a);
+          if (area.dot(x0 - a) < 0) area = -area;
+          num += area * ((a - x0).squaredNorm() + (b - x0).squaredNorm() + (c - x0).squaredNorm()) / 3.0;
+          vol += signedVolume(x0, a, b, c);
+        }
+        if (!(vol > 0)) return false;
+        out = x0 - num / (2.0 * vol);
+        return true;
+      }
+      case VertexKind::Surface:
+      case VertexKind::Crease: {
+        if (!o_.moveBoundary) return false;
+        double size = 1e300;
+        Vec3 areaSum = Vec3::Zero();
+        for (const auto& f : s.faces) {
+          const Vec3 &a = w_.points[f[0]], &b = w_.points[f[1]], &c = w_.points[f[2]];
+          Vec3 area = 0.5 * (b - a).cross(c - a);
+          if (area.dot(x0 - a) < 0) area = -area;
+          areaSum += area;
+          size = std::min({size, (a - x0).norm(), (b - x0).norm(), (c - x0).norm()});
+        }
+        const double h = 0.1 * size;
+        if (!(h > 0) || areaSum.norm() == 0) return false;
+        const double e0 = odtEnergy(w_, s, x0, x0);
+        if (b_.kind[v] == VertexKind::Crease) {
+          const auto [a, c] = b_.creaseNeighbours[v];
+          const Vec3 dir = (w_.points[c] - w_.points[a]).normalized();
+          const double ep = odtEnergy(w_, s, x0, x0 + h * dir), em = odtEnergy(w_, s, x0, x0 - h * dir);
+          const double curv = ep + em - 2 * e0;
+          if (!(curv > 0)) return false;
+          out = projectBack(v, x0 - dir * (h * (ep - em) / (2.0 * curv)));
+          return true;
+        }
+        // The tangent plane: normal to the sum of the star's area vectors (then |star| does not
+        // change to first order, and the energy is exactly quadratic on it).
+        const Vec3 n = areaSum.normalized();
+        const Vec3 su = n.unitOrthogonal(), sv = n.cross(su);
+        auto E = [&](double u, double vv) { return odtEnergy(w_, s, x0, x0 + u * su + vv * sv); };
+        const double eu = E(h, 0), eum = E(-h, 0), ev = E(0, h), evm = E(0, -h), euv = E(h, h);
+        const double a = (eu + eum - 2 * e0) / (2 * h * h), bb = (ev + evm - 2 * e0) / (2 * h * h);
+        const double d = (eu - eum) / (2 * h), e = (ev - evm) / (2 * h);
+        const double c = (euv - e0 - a * h * h - bb * h * h - d * h - e * h) / (h * h);
+        Eigen::Matrix2d H;
+        H << 2 * a, c, c, 2 * bb;
+        if (!(H.determinant() > 0 && H(0, 0) > 0)) return false;
+        const Eigen::Vector2d uv = H.ldlt().solve(Eigen::Vector2d(-d, -e));
+        out = projectBack(v, x0 + uv.x() * su + uv.y() * sv);
+        return true;
+      }
+    }
+    return false;
+  }
+
+  // Moves v towards its ODT target (the whole way, or half, or a quarter) as far as the move is
+  // valid and not worse; true if it moved.
+  bool relax(std::int32_t v) {
+    const Star s = starOf(w_, v);
+    Vec3 x;
+    if (s.faces.empty() || !target(v, s, x) || !x.allFinite()) return false;
+    const Vec3 x0 = w_.points[v];
+    if ((x - x0).squaredNorm() == 0) return false;
+    const StarQuality before = starQuality(w_, s, x0);
+    for (double step : {1.0, 0.5, 0.25}) {
+      Vec3 y = x0 + step * (x - x0);
+      if (step < 1.0 && b_.kind[v] != VertexKind::Inner) y = projectBack(v, y);
+      const StarQuality after = starQuality(w_, s, y);
+      if (!after.valid) continue;
+      if (o_.keepWorstAngles && (after.maxCos > before.maxCos + 1e-12 || after.minCos < before.minCos - 1e-12)) continue;
+      w_.points[v] = y;
+      return true;
+    }
+    return false;
+  }
+
+private:
+  WorkMesh& w_;
+  const Boundary& b_;
+  const TetSmoothOptions& o_;
+  double maxDeviation_;
+};
+
+// Greedy colouring of vertices (no two of a tet share a colour).
+std::vector<std::vector<std::int32_t>> colourClasses(const WorkMesh& w, const Boundary& b) {
+  const std::size_t n = w.points.size();
+  std::vector<int> colour(n, -1);
+  std::vector<std::vector<std::int32_t>> classes;
+  std::vector<char> taken;
+  for (std::size_t v = 0; v < n; ++v) {
+    if (w.around[v].empty() || b.kind[v] == VertexKind::Corner) continue;
+    taken.assign(classes.size() + 1, 0);
+    for (std::int32_t t : w.around[v])
+      for (auto u : w.tets[t])
+        if (colour[u] >= 0) taken[colour[u]] = 1;
+    int c = 0;
+    while (taken[c]) ++c;
+    colour[v] = c;
+    if (c == int(classes.size())) classes.emplace_back();
+    classes[c].push_back(std::int32_t(v));
+  }
+  return classes;
+}
+
+// ---- Improvement ----------------------------------------------------------------------------
+
+struct Scorer {
+  double minTarget, maxTarget;
+  double operator()(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) const {
+    if (!(signedVolume(a, b, c, d) > 0)) return -1;
+    const auto ang = dihedralAngles(a, b, c, d);
+    const double lo = *std::min_element(ang.begin(), ang.end()), hi = *std::max_element(ang.begin(), ang.end());
+    return std::min(lo / minTarget, (180.0 - hi) / (180.0 - maxTarget));
+  }
+  double tet(const WorkMesh& w, const Tet& t) const {
+    return (*this)(w.points[t[0]], w.points[t[1]], w.points[t[2]], w.points[t[3]]);
+  }
+};
+
+class Improver {
+public:
+  Improver(WorkMesh& w, const Boundary& b, const Smoother& smoother, const Scorer& score)
+      : w_(w), b_(b), smoother_(smoother), score_(score) {}
+  std::size_t flips = 0, removals = 0, moves = 0;
+
+  // Works on tet t; true if something changed.
+  bool work(std::int32_t t) {
+    if (!w_.alive[t]) return false;
+    const Tet k = w_.tets[t];
+    const double worst = score_.tet(w_, k);
+    if (worst >= 1.0) return false;
+    // Topological changes first: edge removal (including 3-2 flips), then 2-3 flips.
+    for (const auto& e : std::array<std::array<int, 2>, 6>{{{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}}})
+      if (removeEdge(k[e[0]], k[e[1]], worst)) return true;
+    for (int i = 0; i < 4; ++i) {
+      const auto& f = kTetFaceVertices[i];
+      if (flip23(t, k[f[0]], k[f[1]], k[f[2]], worst)) return true;
+    }
+    bool moved = false;
+    for (auto v : k) moved |= optimiseVertex(v);
+    return moved;
+  }
+
+private:
+  bool interiorEdge(std::int32_t a, std::int32_t b) const { return !b_.edgeSet.count(edgeKey(a, b)); }
+
+  // Replaces the ring of tets around edge (a, b) by tets on a triangulation of the ring polygon,
+  // when the worst new tet beats the worst old one.
+  bool removeEdge(std::int32_t a, std::int32_t b, double worstBefore) {
+    if (!interiorEdge(a, b)) return false;
+    const std::vector<std::int32_t> ring = w_.holding({a, b});
+    if (ring.size() < 3 || ring.size() > 9) return false;
+    const std::int32_t region = w_.regions[ring[0]];
+    for (std::int32_t t : ring)
+      if (w_.regions[t] != region) return false;
+    // Order the ring vertices around the edge.
+    std::vector<std::pair<std::int32_t, std::int32_t>> pairs;  // (u, v) with (a, b, u, v) positive
+    for (std::int32_t t : ring) {
+      std::int32_t other[2], n = 0;
+      for (auto x : w_.tets[t])
+        if (x != a && x != b) other[n++] = x;
+      if (signedVolume(w_.points[a], w_.points[b], w_.points[other[0]], w_.points[other[1]]) > 0)
+        pairs.emplace_back(other[0], other[1]);
+      else
+        pairs.emplace_back(other[1], other[0]);
+    }
+    std::vector<std::int32_t> poly{pairs[0].first};
+    for (std::size_t k = 0; k + 1 < pairs.size(); ++k) {
+      const std::int32_t last = poly.back();
+      auto it = std::find_if(pairs.begin(), pairs.end(), [&](const auto& p) { return p.first == last; });
+      if (it == pairs.end()) return false;
+      poly.push_back(it->second);
+    }
+    const std::size_t n = poly.size();
+    double old = 1e300;
+    for (std::int32_t t : ring) old = std::min(old, score_.tet(w_, w_.tets[t]));
+    (void)worstBefore;
+    // Best triangulation of the polygon (Klincsek): each triangle gives one tet with a and one
+    // with b. The polygon's orientation seen from b decides how they are oriented; a triangle
+    // that is reflex there gives a negative tet and scores -1.
+    const Vec3 &pa = w_.points[a], &pb = w_.points[b];
+    double cone = 0;
+    for (std::size_t k = 1; k + 1 < n; ++k) cone += signedVolume(w_.points[poly[0]], w_.points[poly[k]], w_.points[poly[k + 1]], pb);
+    const bool towardsB = cone > 0;
+    auto orientedTets = [&](std::size_t i, std::size_t k, std::size_t j) {
+      const std::int32_t x = poly[i], y = poly[k], z = poly[j];
+      return towardsB ? std::array<Tet, 2>{Tet{x, y, z, b}, Tet{y, x, z, a}} : std::array<Tet, 2>{Tet{y, x, z, b}, Tet{x, y, z, a}};
+    };
+    auto triScore = [&](std::size_t i, std::size_t k, std::size_t j) {
+      const auto t = orientedTets(i, k, j);
+      return std::min(score_.tet(w_, t[0]), score_.tet(w_, t[1]));
+    };
+    (void)pa;
+    std::vector<std::vector<double>> best(n, std::vector<double>(n, 1e300));
+    std::vector<std::vector<int>> split(n, std::vector<int>(n, -1));
+    for (std::size_t gap = 2; gap < n; ++gap)
+      for (std::size_t i = 0; i + gap < n; ++i) {
+        const std::size_t j = i + gap;
+        best[i][j] = -1e300;
+        for (std::size_t k = i + 1; k < j; ++k) {
+          double q = triScore(i, k, j);
+          if (k > i + 1) q = std::min(q, best[i][k]);
+          if (j > k + 1) q = std::min(q, best[k][j]);
+          if (q > best[i][j]) {
+            best[i][j] = q;
+            split[i][j] = int(k);
+          }
+        }
+      }
+    if (!(best[0][n - 1] > old + 1e-9) || best[0][n - 1] <= 0) return false;
+    std::vector<std::array<std::size_t, 3>> tris;
+    std::vector<std::pair<std::size_t, std::size_t>> stack{{0, n - 1}};
+    while (!stack.empty()) {
+      auto [i, j] = stack.back();
+      stack.pop_back();
+      if (j < i + 2) continue;
+      const std::size_t k = std::size_t(split[i][j]);
+      tris.push_back({i, k, j});
+      stack.push_back({i, k});
+      stack.push_back({k, j});
+    }
+    for (std::int32_t t : ring) w_.remove(t);
+    for (const auto& tr : tris)
+      for (const Tet& k : orientedTets(tr[0], tr[1], tr[2])) w_.add(k, region);
+    ++removals;
+    return true;
+  }
+
+  // Face (x, y, z) of tet t and the tet across it: three tets around the new edge between the
+  // two far vertices, when better.
+  bool flip23(std::int32_t t, std::int32_t x, std::int32_t y, std::int32_t z, double worstBefore) {
+    if (b_.faceSet.count(faceKey(x, y, z))) return false;
+    const std::vector<std::int32_t> two = w_.holding({x, y, z});
+    if (two.size() != 2 || w_.regions[two[0]] != w_.regions[two[1]]) return false;
+    auto apex = [&](std::int32_t tet) {
+      for (auto v : w_.tets[tet])
+        if (v != x && v != y && v != z) return v;
+      return std::int32_t(-1);
+    };
+    const std::int32_t d = apex(two[0]), e = apex(two[1]);
+    const double old = std::min(score_.tet(w_, w_.tets[two[0]]), score_.tet(w_, w_.tets[two[1]]));
+    (void)t;
+    (void)worstBefore;
+    std::array<Tet, 3> news = {Tet{x, y, d, e}, Tet{y, z, d, e}, Tet{z, x, d, e}};
+    // All three must turn the same way: only then does the new edge d-e pass through x y z.
+    if (signedVolume(w_.points[x], w_.points[y], w_.points[d], w_.points[e]) < 0)
+      for (Tet& k : news) std::swap(k[2], k[3]);
+    double worst = 1e300;
+    for (const Tet& k : news) worst = std::min(worst, score_.tet(w_, k));
+    if (!(worst > old + 1e-9) || worst <= 0) return false;
+    const std::int32_t region = w_.regions[two[0]];
+    w_.remove(two[0]);
+    w_.remove(two[1]);
+    for (const Tet& k : news) w_.add(k, region);
+    ++flips;
+    return true;
+  }
+
+  // Max-min optimisation of one vertex: pattern search for the position where its star's worst
+  // tet is best (in 3D inside, on the tangent plane or crease on the boundary, projected back).
+  bool optimiseVertex(std::int32_t v) {
+    const VertexKind kind = b_.kind[v];
+    if (kind == VertexKind::Corner) return false;
+    const Star s = starOf(w_, v);
+    auto worstAt = [&](const Vec3& x) {
+      double worst = 1e300;
+      for (const auto& f : s.faces) worst = std::min(worst, score_(x, w_.points[f[0]], w_.points[f[1]], w_.points[f[2]]));
+      return worst;
+    };
+    const Vec3 x0 = w_.points[v];
+    double size = 1e300;
+    Vec3 areaSum = Vec3::Zero();
+    for (const auto& f : s.faces) {
+      for (auto u : f) size = std::min(size, (w_.points[u] - x0).norm());
+      Vec3 area = 0.5 * (w_.points[f[1]] - w_.points[f[0]]).cross(w_.points[f[2]] - w_.points[f[0]]);
+      if (area.dot(x0 - w_.points[f[0]]) < 0) area = -area;
+      areaSum += area;
+    }
+    std::vector<Vec3> dirs;
+    if (kind == VertexKind::Inner) {
+      for (int a = 0; a < 3; ++a)
+        for (double sg : {1.0, -1.0}) {
+          Vec3 d = Vec3::Zero();
+          d[a] = sg;
+          dirs.push_back(d);
+        }
+      for (int c = 0; c < 8; ++c) dirs.push_back(Vec3((c & 1) ? 1 : -1, (c & 2) ? 1 : -1, (c & 4) ? 1 : -1).normalized());
+    } else if (kind == VertexKind::Crease) {
+      const auto [a, c] = b_.creaseNeighbours[v];
+      const Vec3 d = (w_.points[c] - w_.points[a]).normalized();
+      dirs = {d, -d};
+    } else {
+      if (areaSum.norm() == 0) return false;
+      const Vec3 n = areaSum.normalized(), u = n.unitOrthogonal(), w = n.cross(u);
+      for (int k = 0; k < 8; ++k) dirs.push_back(std::cos(k * M_PI / 4) * u + std::sin(k * M_PI / 4) * w);
+    }
+    Vec3 best = x0;
+    double bestScore = worstAt(x0);
+    const double start = bestScore;
+    for (double step = 0.3 * size; step > 0.002 * size; step *= 0.5) {
+      bool improved = true;
+      for (int rounds = 0; improved && rounds < 10; ++rounds) {
+        improved = false;
+        for (const Vec3& d : dirs) {
+          Vec3 x = best + step * d;
+          if (kind != VertexKind::Inner) x = smoother_.projectBack(v, x);
+          const double sc = worstAt(x);
+          if (sc > bestScore + 1e-12) {
+            bestScore = sc;
+            best = x;
+            improved = true;
+          }
+        }
+      }
+    }
+    if (!(bestScore > start + 1e-9)) return false;
+    w_.points[v] = best;
+    ++moves;
+    return true;
+  }
+
+  WorkMesh& w_;
+  const Boundary& b_;
+  const Smoother& smoother_;
+  const Scorer& score_;
+};
+
+void addQuality(Metrics& m, const std::string& prefix, const TetMesh& mesh) {
+  Metrics q;
+  addTetMetrics(q, analyzeTets(mesh), true);
+  m.merge(prefix, q);
+}
+
+}  // namespace
+
+Vec3 odtInnerPosition(const std::vector<Vec3>& points, const std::vector<Tet>& star, std::int32_t vertex) {
+  const Vec3 x0 = points[vertex];
+  Vec3 num = Vec3::Zero();
+  double vol = 0;
+  for (const Tet& t : star) {
+    std::int32_t f[3], n = 0;
+    for (auto v : t)
+      if (v != vertex) f[n++] = v;
+    const Vec3 &a = points[f[0]], &b = points[f[1]], &c = points[f[2]];
+    Vec3 area = 0.5 * (b - a).cross(c - a);
+    if (area.dot(x0 - a) < 0) area = -area;
+    num += area * ((a - x0).squaredNorm() + (b - x0).squaredNorm() + (c - x0).squaredNorm()) / 3.0;
+    vol += std::abs(signedVolume(x0, a, b, c));
+  }
+  return x0 - num / (2.0 * vol);
+}
+
+TetSmoothResult smoothTets(const TetMesh& input, const TetSmoothOptions& o, const Progress& progress) {
+  TetSmoothResult result;
+  if (input.tets.empty()) throw InputError("the mesh has no tetrahedra");
+  const TetQuality q0 = analyzeTets(input);
+  if (q0.inverted) throw InputError("the mesh has " + std::to_string(q0.inverted) + " inverted or flat tetrahedra; smoothing needs a valid mesh");
+  if (q0.facesSharedByMoreThanTwo)
+    throw InputError("the mesh is not conforming: " + std::to_string(q0.facesSharedByMoreThanTwo) + " faces belong to more than two tetrahedra");
+  TetMesh start = input;
+  orientPositively(start);
+  addQuality(result.metrics, "before", start);
+
+  const auto clock = std::chrono::steady_clock::now();
+  Boundary boundary = findBoundary(start, o.featureAngle);
+  WorkMesh work(start);
+  Smoother smoother(work, boundary, o, o.maxBoundaryDeviation * start.bounds().diagonal());
+  std::size_t relocations = 0, moved = 0;
+  const auto classes = colourClasses(work, boundary);
+  for (int it = 0; it < o.iterations; ++it) {
+    progress.throwIfCancelled();
+    progress.report(0.8 * it / std::max(1, o.iterations), "ODT sweeps");
+    std::size_t now = 0;
+    for (const auto& cls : classes) {
+      std::vector<char> did(cls.size(), 0);
+      tbb::parallel_for(std::size_t(0), cls.size(), [&](std::size_t k) { did[k] = smoother.relax(cls[k]); });
+      for (char d : did) now += d;
+      relocations += cls.size();
+    }
+    moved += now;
+    if (now == 0) break;
+  }
+  const double sweepSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - clock).count();
+  result.metrics.set("odt.relocations_tried", relocations);
+  result.metrics.set("odt.moves", moved);
+  result.metrics.set("odt.relocations_per_second", double(relocations) / std::max(1e-9, sweepSeconds));
+
+  if (o.improve) {
+    // Aim a little beyond the targets, so that the last improvements clear them with a margin.
+    const Scorer score{o.targetMinAngle * 1.06, 180.0 - (180.0 - o.targetMaxAngle) * 1.06};
+    Improver improver(work, boundary, smoother, score);
+    for (int pass = 0; pass < o.improvePasses; ++pass) {
+      progress.throwIfCancelled();
+      progress.report(0.8 + 0.15 * pass / o.improvePasses, "improving the worst tets");
+      std::size_t changed = 0;
+      const std::size_t count = work.tets.size();
+      for (std::size_t t = 0; t < count; ++t)
+        if (work.alive[t] && improver.work(std::int32_t(t))) ++changed;
+      // An ODT sweep settles the changed regions (it never makes the worst angles worse).
+      for (const auto& cls : colourClasses(work, boundary))
+        tbb::parallel_for(std::size_t(0), cls.size(), [&](std::size_t k) { smoother.relax(cls[k]); });
+      if (changed == 0) break;
+    }
+    result.metrics.set("improve.flips23", improver.flips);
+    result.metrics.set("improve.edge_removals", improver.removals);
+    result.metrics.set("improve.vertex_moves", improver.moves);
+  }
+  result.mesh = work.toMesh(start);
+  addQuality(result.metrics, "after", result.mesh);
+  double v0 = 0, v1 = 0;
+  for (std::size_t t = 0; t < start.tets.size(); ++t) v0 += start.signedVolume(t);
+  for (std::size_t t = 0; t < result.mesh.tets.size(); ++t) v1 += result.mesh.signedVolume(t);
+  result.metrics.set("volume_change", (v1 - v0) / v0);
+  if (!boundary.faces.empty()) {
+    TriangleArrays before, after;
+    before.points = start.points;
+    after.points = result.mesh.points;
+    before.triangles.assign(boundary.faces.begin(), boundary.faces.end());
+    after.triangles = before.triangles;
+    const double diag = start.bounds().diagonal();
+    result.metrics.set("boundary_hausdorff_relative", surfaceDistance(after, before, 20000, 5).hausdorff / diag);
+  }
+  return result;
+}
+
+}  // namespace bimesh

@@ -1,0 +1,1 @@
+bimesh_add_plugin(tetsmooth SOURCES TetSmoothPlugin.h TetSmoothPlugin.cpp tetsmooth.json)

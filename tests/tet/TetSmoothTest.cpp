@@ -1,0 +1,129 @@
+// tet.smooth: ODT moves inner vertices to Chen's position, boundary ODT keeps the volume, no tet
+// ever turns over, regions and markers stay, the minimum dihedral improves; with improvement on
+// the angles reach the targets on generated meshes; a TetGen mesh is taken and improved.
+
+#include "../support/TestMeshes.h"
+
+#include <bimesh/io/MeshIO.h>
+#include <bimesh/quality/Quality.h>
+#include <bimesh/tet/TetGenerate.h>
+#include <bimesh/tet/TetSmooth.h>
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <random>
+
+using namespace bimesh;
+
+namespace {
+
+TetMesh sphereTets(int depth) {
+  TetGenerateOptions o;
+  o.maxDepth = depth;
+  o.measure = false;
+  ProgressSink sink;
+  return generateTets(buildSurfaceMesh(test::icosphere(4, 1.0)), o, Progress(sink)).mesh;
+}
+
+double volume(const TetMesh& m) {
+  double v = 0;
+  for (std::size_t t = 0; t < m.tets.size(); ++t) v += m.signedVolume(t);
+  return v;
+}
+
+TetSmoothResult smooth(const TetMesh& m, TetSmoothOptions o) {
+  ProgressSink sink;
+  return smoothTets(m, o, Progress(sink));
+}
+
+}  // namespace
+
+TEST(Odt, InnerPositionIsTheCentreOfASymmetricStarAndPullsAPerturbedOneBack) {
+  // The centre of the cube [-1,1]^3 joined to its 12 boundary triangles.
+  TriangleArrays cube = test::cubeSurface();
+  std::vector<Vec3> points;
+  for (const Vec3& p : cube.points) points.push_back(2.0 * p - Vec3::Ones());
+  points.push_back(Vec3::Zero());
+  const std::int32_t c = std::int32_t(points.size() - 1);
+  std::vector<Tet> star;
+  for (const Triangle& t : cube.triangles) star.push_back({t[0], t[1], t[2], c});
+  EXPECT_LT(odtInnerPosition(points, star, c).norm(), 1e-12);
+  points[c] = Vec3(0.3, -0.2, 0.1);
+  EXPECT_LT(odtInnerPosition(points, star, c).norm(), 0.5 * points[c].norm());
+}
+
+TEST(TetSmooth, OdtAloneImprovesTheMinimumDihedralAndBreaksNothing) {
+  const TetMesh m = sphereTets(6);
+  const TetQuality before = analyzeTets(m);
+  TetSmoothOptions o;
+  const TetSmoothResult r = smooth(m, o);
+  const TetQuality after = analyzeTets(r.mesh);
+  EXPECT_GT(after.minDihedral, before.minDihedral);
+  EXPECT_GE(after.p01MinDihedral, before.p01MinDihedral);
+  EXPECT_EQ(after.inverted, 0u);
+  EXPECT_EQ(after.facesSharedByMoreThanTwo, 0u);
+  EXPECT_EQ(r.mesh.tets.size(), m.tets.size());
+  EXPECT_EQ(r.mesh.faces, m.faces);
+  EXPECT_EQ(r.mesh.faceMarkers, m.faceMarkers);
+  EXPECT_EQ(r.mesh.regions, m.regions);
+  EXPECT_LE(std::abs(volume(r.mesh) / volume(m) - 1.0), 1e-3);
+  EXPECT_LE(r.metrics.number("boundary_hausdorff_relative"), 0.002);
+}
+
+TEST(TetSmooth, BoundaryOdtKeepsTheVolumeOfASphere) {
+  const TetMesh m = sphereTets(5);
+  TetSmoothOptions o;
+  o.moveInner = false;  // only the boundary moves: any volume change is theirs
+  o.iterations = 20;
+  const TetSmoothResult r = smooth(m, o);
+  EXPECT_GT(r.metrics.number("odt.moves"), 100);
+  EXPECT_LE(std::abs(volume(r.mesh) / volume(m) - 1.0), 1e-3);
+  for (std::size_t v = 0; v < m.points.size(); ++v)  // boundary vertices stay on the surface
+    if ((r.mesh.points[v] - m.points[v]).norm() > 0) EXPECT_NEAR(r.mesh.points[v].norm(), 1.0, 0.02);
+}
+
+TEST(TetSmooth, ImprovementReachesTheTargetsOnAGeneratedMesh) {
+  const TetMesh m = sphereTets(6);
+  TetSmoothOptions o;
+  o.improve = true;
+  const TetSmoothResult r = smooth(m, o);
+  const TetQuality q = analyzeTets(r.mesh);
+  EXPECT_GE(q.minDihedral, 25.0);
+  EXPECT_LE(q.maxDihedral, 130.0);
+  EXPECT_EQ(q.inverted, 0u);
+  EXPECT_EQ(q.facesSharedByMoreThanTwo, 0u);
+  EXPECT_LE(std::abs(volume(r.mesh) / volume(m) - 1.0), 1e-3);
+  // Regions and markers survive the flips: the boundary is the same set of faces.
+  EXPECT_EQ(r.mesh.faces, m.faces);
+  std::cout << "improved sphere: [" << q.minDihedral << "°, " << q.maxDihedral << "°], 1st percentile "
+            << q.p01MinDihedral << "°\n";
+}
+
+TEST(TetSmooth, TakesAndImprovesATetGenMesh) {
+  if (std::system("command -v tetgen > /dev/null 2>&1") != 0) GTEST_SKIP() << "tetgen is not installed";
+  const auto dir = test::scratchDir("tetgen");
+  writeFile(dir / "ball.off", Data(std::make_shared<const SurfaceMesh>(buildSurfaceMesh(test::icosphere(3, 1.0)))));
+  ASSERT_EQ(std::system(("cd " + dir.string() + " && tetgen -pq1.2 -Q ball.off > /dev/null").c_str()), 0);
+  const ReadResult read = readFile(dir / "ball.1.ele");
+  const TetMesh& m = *read.data.get<TetMesh>();
+  const TetQuality before = analyzeTets(m);
+  TetSmoothOptions o;
+  o.improve = true;
+  const TetSmoothResult r = smooth(m, o);
+  const TetQuality after = analyzeTets(r.mesh);
+  EXPECT_EQ(after.inverted, 0u);
+  EXPECT_GT(after.minDihedral, before.minDihedral + 5.0);
+  EXPECT_LT(after.maxDihedral, before.maxDihedral);
+  EXPECT_GT(after.p01MinDihedral, before.p01MinDihedral);
+  EXPECT_LE(std::abs(volume(r.mesh) / volume(m) - 1.0), 1e-3);
+  std::cout << "TetGen -pq1.2 ball: [" << before.minDihedral << "°, " << before.maxDihedral << "°] -> [" << after.minDihedral
+            << "°, " << after.maxDihedral << "°]\n";
+}
+
+TEST(TetSmooth, RefusesBrokenMeshes) {
+  TetMesh m = test::cubeTets(2);
+  std::swap(m.tets[3][0], m.tets[3][1]);
+  ProgressSink sink;
+  EXPECT_THROW(smoothTets(m, TetSmoothOptions{}, Progress(sink)), InputError);
+}
