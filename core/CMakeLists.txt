@@ -43,6 +43,17 @@ add_library(bimesh_core SHARED
   src/io/FormatVtkXml.cpp
   src/io/FormatGmsh.cpp
   src/io/FormatTetgen.cpp
+  src/io/ImageCommon.cpp
+  src/io/FormatMrc.cpp
+  src/io/FormatNifti.cpp
+  src/io/FormatMetaImage.cpp
+  src/io/FormatVtkImage.cpp
+  src/io/FormatTiff.cpp
+  src/io/FormatDicom.cpp
+  src/io/MoleculeCommon.cpp
+  src/io/FormatPdb.cpp
+  src/io/FormatMmcif.cpp
+  src/molecule/AtomRadii.cpp
   src/util/Text.cpp
 )
 add_library(bimesh::core ALIAS bimesh_core)

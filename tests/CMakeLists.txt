@@ -42,7 +42,14 @@ target_link_libraries(bimesh_host_tests PRIVATE bimesh_test_support bimesh::plug
 target_compile_definitions(bimesh_host_tests PRIVATE ${_defs})
 add_dependencies(bimesh_host_tests bimesh_cli bimesh_test_slow bimesh_test_wrongapi)
 
+# Images and molecules: readers, iso-surfaces, molecular surfaces, and their stages on the command line.
+add_executable(bimesh_image_molecule_tests
+  image/MrcTest.cpp image/ImageFormatsTest.cpp
+  molecule/MoleculeIoTest.cpp)
+target_link_libraries(bimesh_image_molecule_tests PRIVATE bimesh_test_support GTest::gtest_main ZLIB::ZLIB bimesh_warnings)
+
 include(GoogleTest)
+gtest_discover_tests(bimesh_image_molecule_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 gtest_discover_tests(bimesh_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 gtest_discover_tests(bimesh_host_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300
   ENVIRONMENT "QT_QPA_PLATFORM=offscreen")

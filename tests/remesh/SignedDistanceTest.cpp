@@ -18,14 +18,17 @@ void expectSignsOfTheWindingNumber(const TriangleArrays& s, int resolution, cons
   const ScalarGrid g = signedDistanceGrid(s, gridAround(box, h, 3));
   const FastWindingNumber w(s.points, s.triangles);
   const SignedDistanceField exact(s);
-  std::size_t wrong = 0, checkedNear = 0;
+  // Near a hole's rim the winding number passes through 1/2 away from any triangle, and a node
+  // there may take its neighbour's side: only clear winding numbers must match exactly.
+  std::size_t wrong = 0, blended = 0, checkedNear = 0;
   for (std::size_t n = 0; n < g.nodeCount(); ++n) {
     const auto c = g.coords(n);
     const Vec3 p = g.position(c[0], c[1], c[2]);
-    const bool inside = std::abs(w(p)) >= 0.5;
+    const double wn = std::abs(w(p));
+    const bool inside = wn >= 0.5;
     const double d = exact.unsignedDistance(p);
     if (d < 1e-9 * h) continue;  // on the surface: either sign
-    if (inside != (g.values[n] > 0)) ++wrong;
+    if (inside != (g.values[n] > 0)) (std::abs(wn - 0.5) < 0.1 ? blended : wrong) += 1;
     if (d < 0.999 * h) {
       ++checkedNear;
       ASSERT_NEAR(std::abs(g.values[n]), d, 1e-5 * h) << name << " node " << n;
@@ -34,6 +37,7 @@ void expectSignsOfTheWindingNumber(const TriangleArrays& s, int resolution, cons
     }
   }
   EXPECT_EQ(wrong, 0u) << name;
+  EXPECT_LE(blended, g.nodeCount() / 10000) << name;
   EXPECT_GT(checkedNear, 100u) << name;
 }
 

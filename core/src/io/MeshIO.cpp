@@ -1,10 +1,16 @@
 #include <bimesh/io/MeshIO.h>
 
 #include "io/Formats.h"
+#include "io/ImageFormats.h"
+#include "io/MoleculeFormats.h"
 #include "util/Text.h"
 
+#include <bimesh/image/ImageVolume.h>
 #include <bimesh/mesh/SurfaceMesh.h>
 #include <bimesh/mesh/TetMesh.h>
+#include <bimesh/molecule/Molecule.h>
+
+#include <fstream>
 
 namespace bimesh {
 namespace {
@@ -13,22 +19,36 @@ using io::MeshArrays;
 
 constexpr DataKinds kMeshKinds = DataKind::Surface | DataKind::TetMesh;
 constexpr DataKinds kSurface = kinds(DataKind::Surface);
+constexpr DataKinds kImage = kinds(DataKind::Image);
+constexpr DataKinds kMolecule = kinds(DataKind::Molecule);
 
 const std::vector<FormatInfo> kFormats = {
     {"OFF", {".off"}, kSurface, kSurface},
     {"PLY", {".ply"}, kSurface, kSurface},
     {"STL", {".stl"}, kSurface, kSurface},
     {"Wavefront OBJ", {".obj"}, kSurface, kSurface},
-    {"VTK legacy", {".vtk"}, kMeshKinds, kMeshKinds},
+    {"VTK legacy", {".vtk"}, kMeshKinds | kImage, kMeshKinds},
     {"VTK XML unstructured grid", {".vtu"}, kMeshKinds, kMeshKinds},
     {"VTK XML polydata", {".vtp"}, kSurface, kSurface},
     {"Gmsh MSH", {".msh"}, kMeshKinds, kMeshKinds},
     {"Medit / MCell mesh", {".mesh"}, kMeshKinds, kMeshKinds},
     {"TetGen", {".node", ".ele", ".face"}, kMeshKinds, kMeshKinds},
+    {"MRC/CCP4 map", {".mrc", ".map", ".ccp4"}, kImage, kImage},
+    {"NIfTI", {".nii", ".nii.gz"}, kImage, kImage},
+    {"MetaImage", {".mha", ".mhd"}, kImage, kImage},
+    {"VTK XML image data", {".vti"}, kImage, kImage},
+    {"TIFF stack", {".tif", ".tiff"}, kImage, 0},
+    {"DICOM", {".dcm"}, kImage, 0},
+    {"PDB", {".pdb", ".ent", ".pdb.gz", ".ent.gz"}, kMolecule, 0},
+    {"PQR", {".pqr"}, kMolecule, 0},
+    {"mmCIF", {".cif", ".mmcif", ".cif.gz", ".mmcif.gz"}, kMolecule, 0},
 };
 
+// ".nii.gz" and ".cif.gz" count as one extension.
 std::string extensionOf(const std::filesystem::path& path) {
-  return util::lower(path.extension().string());
+  std::string ext = util::lower(path.extension().string());
+  if (ext == ".gz") ext = util::lower(path.stem().extension().string()) + ext;
+  return ext;
 }
 
 std::string knownExtensions() {
@@ -100,6 +120,56 @@ Data toData(MeshArrays&& m, const std::string& file, std::vector<std::string>& w
   return Data(std::shared_ptr<const SurfaceMesh>(std::move(mesh)));
 }
 
+// The first bytes of a file, to tell formats that share an extension apart.
+std::string headOf(const std::filesystem::path& path, std::size_t n) {
+  std::ifstream in(path, std::ios::binary);
+  std::string head(n, '\0');
+  in.read(head.data(), std::streamsize(n));
+  head.resize(std::size_t(std::max<std::streamsize>(in.gcount(), 0)));
+  return head;
+}
+
+ReadResult imageResult(io::ImageRead&& read, std::string format) {
+  ReadResult r;
+  r.format = std::move(format);
+  r.warnings = std::move(read.warnings);
+  r.data = Data(std::shared_ptr<const ImageVolume>(std::make_shared<ImageVolume>(std::move(read.image))));
+  return r;
+}
+
+// Images and molecules; false for the mesh formats.
+bool readImageOrMolecule(const std::filesystem::path& path, const FormatInfo& format, ReadResult& result) {
+  const std::string name = io::displayName(path);
+  const std::string ext = extensionOf(path);
+  if (ext == ".mrc" || ext == ".map" || ext == ".ccp4") result = imageResult(io::readMrc(path), format.name);
+  else if (ext == ".nii" || ext == ".nii.gz") result = imageResult(io::readNifti(path), format.name);
+  else if (ext == ".mha" || ext == ".mhd") result = imageResult(io::readMetaImage(path), format.name);
+  else if (ext == ".vti") result = imageResult(io::readVtkImageXml(path), format.name);
+  else if (ext == ".tif" || ext == ".tiff") result = imageResult(io::readTiff(path), format.name);
+  else if (ext == ".dcm") result = imageResult(io::readDicom(path), format.name);
+  else if (ext == ".vtk" && io::isVtkLegacyImage(headOf(path, 512)))
+    result = imageResult(io::readVtkLegacyImage(io::readWholeFile(path), name), "VTK legacy structured points");
+  else if (accepts(format.reads, DataKind::Molecule)) {
+    const std::string bytes = io::readMaybeGzipped(path);
+    io::MoleculeRead read = format.name == "PQR" ? io::readPqr(bytes, name)
+                            : format.name == "PDB" ? io::readPdb(bytes, name)
+                                                   : io::readMmcif(bytes, name);
+    result.format = format.name;
+    result.warnings = std::move(read.warnings);
+    result.data = Data(std::shared_ptr<const Molecule>(std::make_shared<Molecule>(std::move(read.molecule))));
+  } else {
+    return false;
+  }
+  return true;
+}
+
+void writeImage(const std::filesystem::path& path, const std::string& ext, const ImageVolume& image) {
+  if (ext == ".mrc" || ext == ".map" || ext == ".ccp4") io::writeMrc(path, image);
+  else if (ext == ".nii" || ext == ".nii.gz") io::writeNifti(path, image);
+  else if (ext == ".mha" || ext == ".mhd") io::writeMetaImage(path, image);
+  else if (ext == ".vti") io::writeVtkImageXml(path, image);
+}
+
 }  // namespace
 
 const std::vector<FormatInfo>& fileFormats() { return kFormats; }
@@ -118,10 +188,18 @@ const FormatInfo* formatForPath(const std::filesystem::path& path) {
 
 ReadResult readFile(const std::filesystem::path& path) {
   const std::string name = io::displayName(path);
+  ReadResult result;
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    std::string formatName;
+    io::ImageRead image = io::readImageFolder(path, formatName);
+    return imageResult(std::move(image), formatName);
+  }
   const FormatInfo* format = formatForPath(path);
   if (!format)
-    io::failInput(name, "unknown file type '" + path.extension().string() + "' (bimesh reads " + knownExtensions() + ")");
-  ReadResult result;
+    io::failInput(name, "unknown file type '" + path.extension().string() + "' (bimesh reads " + knownExtensions() +
+                            ", and folders of DICOM or TIFF slices)");
+  if (readImageOrMolecule(path, *format, result)) return result;
   MeshArrays arrays = readArrays(path, *format, result.format);
   result.warnings = std::move(arrays.warnings);
   result.data = toData(std::move(arrays), name, result.warnings);
@@ -140,10 +218,11 @@ void writeFile(const std::filesystem::path& path, const Data& data, const WriteO
   if (!accepts(format->writes, data.kind()))
     throw InputError(name + ": the " + format->name + " format cannot hold a " + toString(data.kind()) +
                      (data.kind() == DataKind::TetMesh ? " (save it as .vtu, .vtk, .msh, .mesh or .node, or convert its boundary)" : ""));
+  const std::string ext = extensionOf(path);
+  if (auto image = data.get<ImageVolume>()) return writeImage(path, ext, *image);
   MeshArrays m;
   if (auto s = data.get<SurfaceMesh>()) m = io::arraysOf(*s);
   else if (auto t = data.get<TetMesh>()) m = io::arraysOf(*t);
-  const std::string ext = extensionOf(path);
   using Enc = WriteOptions::Encoding;
   const bool binary = options.encoding == Enc::Binary;
   const bool text = options.encoding == Enc::Text;

@@ -120,14 +120,15 @@ ScalarGrid signedDistanceGrid(const TriangleArrays& surface, const GridSpec& spe
     for (const auto& s : perSlab) near.insert(near.end(), s.begin(), s.end());
   }
   const FastWindingNumber winding(P, T);
+  std::vector<double> nearWinding;
   {
     std::vector<Vec3> queries(near.size());
     for (std::size_t q = 0; q < near.size(); ++q) {
       const auto c = g.coords(near[q]);
       queries[q] = g.position(c[0], c[1], c[2]);
     }
-    std::vector<double> w;
-    winding.evaluate(queries, w);
+    winding.evaluate(queries, nearWinding);
+    const std::vector<double>& w = nearWinding;
     const float tiny = float(1e-6 * h);
     tbb::parallel_for(std::size_t(0), near.size(), [&](std::size_t q) {
       float& v = g.values[near[q]];
@@ -144,7 +145,7 @@ ScalarGrid signedDistanceGrid(const TriangleArrays& surface, const GridSpec& spe
   // 3. The other nodes. The winding number is smooth away from the surface, so it is taken at
   //    the corners of blocks of 4^3 cells: a block without surface whose corners agree clearly
   //    gets their sign; far nodes in blocks that hold surface take the sign of a near neighbour
-  //    not on the surface (no surface lies between a node farther than a cell and its
+  //    whose winding number is clear (no surface lies between a node farther than a cell and its
   //    neighbours); the rest (near the rim of a hole, where inside and outside blend) get their
   //    own winding number.
   const float far = float(2 * h);
@@ -211,10 +212,11 @@ ScalarGrid signedDistanceGrid(const TriangleArrays& surface, const GridSpec& spe
   });
   // Far nodes next to the surface: breadth-first from the near nodes, within blocks that hold
   // surface.
-  // A node on the surface itself has an undecided winding number (1/2): it passes on no sign.
+  // A node whose winding number is near 1/2 (on the surface, or by a hole's rim) passes on no
+  // sign.
   std::vector<std::uint32_t> queue;
-  for (std::uint32_t id : near)
-    if (std::abs(g.values[id]) >= 0.1 * h) queue.push_back(id);
+  for (std::size_t q = 0; q < near.size(); ++q)
+    if (std::abs(std::abs(nearWinding[q]) - kInsideWinding) >= 0.1) queue.push_back(near[q]);
   for (std::size_t q = 0; q < queue.size(); ++q) {
     const auto c = g.coords(queue[q]);
     const bool in = g.values[queue[q]] > 0;
