@@ -5,7 +5,9 @@
 #include "Studio.h"
 #include "panel/StagePanel.h"
 #include "ui/CrossSectionDock.h"
+#include "selection/SelectionController.h"
 #include "ui/MainWindow.h"
+#include "ui/ModelsDock.h"
 #include "viewport/Viewport.h"
 
 #include <QApplication>
@@ -152,6 +154,34 @@ int main(int argc, char** argv) {
   s = analyze(cut);
   check(s.cornersAreBackground && s.meshFraction > 0.01 && s.meshFraction < before,
         QStringLiteral("the cross-section hides part of the mesh (%1% left of %2%)").arg(100 * s.meshFraction, 0, 'f', 1).arg(100 * before, 0, 'f', 1));
+
+  // Face selection with the mouse on the result surface: a rectangle, then a click that
+  // replaces it with one face; each is one undo step.
+  window.crossSectionDock()->setEnabledCut(false);
+  const ModelId result = studio.document().models().back().id;
+  window.modelsDock()->setCurrentModel(result);
+  window.viewport()->setTool(Viewport::Tool::RectangleSelect);
+  QWindow* gl = window.viewport()->renderWindow();
+  const QSize size = gl->size();
+  settledFrame(window);
+  QTest::mousePress(gl, Qt::LeftButton, {}, QPoint(size.width() / 5, size.height() / 10));
+  for (int i = 1; i <= 10; ++i)
+    QTest::mouseMove(gl, QPoint(size.width() / 5 + i * size.width() * 3 / 50, size.height() / 10 + i * size.height() * 8 / 100));
+  QTest::mouseRelease(gl, Qt::LeftButton, {}, QPoint(size.width() * 4 / 5, size.height() * 9 / 10));
+  auto selected = [&] {
+    auto sel = window.selection()->selectionOf(result);
+    return sel ? sel->faces.size() : std::size_t(0);
+  };
+  const std::size_t boxed = selected();
+  check(boxed > 500, QStringLiteral("a rectangle drag selects the faces facing the camera (%1)").arg(boxed));
+  window.viewport()->setTool(Viewport::Tool::PickFaces);
+  QTest::mouseClick(gl, Qt::LeftButton, {}, QPoint(size.width() / 2, size.height() / 2));
+  check(selected() == 1, QStringLiteral("a click picks one face (%1)").arg(selected()));
+  studio.document().undoStack()->undo();
+  check(selected() == boxed, QStringLiteral("undo brings the rectangle selection back"));
+  const QImage picked = settledFrame(window);
+  save(picked, "selection.png");
+  window.viewport()->setTool(Viewport::Tool::Navigate);
 
   std::printf("%d failure(s)\n", failures);
   studio.document().undoStack()->setClean();  // no "save the session?" question on close

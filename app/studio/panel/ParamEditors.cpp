@@ -9,7 +9,9 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QSpinBox>
+#include <QVBoxLayout>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -29,6 +31,16 @@ public:
       while (s.endsWith(QLatin1Char('0'))) s.chop(1);
       if (s.endsWith(point)) s.chop(point.size());
     }
+    return s;
+  }
+  // The default hints measure the widest value of the range with every decimal: far too wide.
+  QSize minimumSizeHint() const override { return capped(QDoubleSpinBox::minimumSizeHint(), 6); }
+  QSize sizeHint() const override { return capped(QDoubleSpinBox::sizeHint(), 10); }
+
+private:
+  QSize capped(QSize s, int digits) const {
+    const int text = fontMetrics().horizontalAdvance(QString(digits, QLatin1Char('0')) + suffix());
+    s.setWidth(std::min(s.width(), text + 36));
     return s;
   }
 };
@@ -127,6 +139,8 @@ public:
     spin_->setStepType(QAbstractSpinBox::AdaptiveDecimalStepType);
     unit_ = new QComboBox(this);
     unit_->setObjectName(QStringLiteral("unit"));
+    unit_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    unit_->setMinimumContentsLength(6);
     unit_->addItem(tr("% of diagonal"), true);
     unit_->addItem(spec_.unit.empty() ? tr("absolute") : stageText(info, spec_.unit), false);
     unit_->setToolTip(tr("Relative lengths are a percentage of the bounding-box diagonal of the first input, "
@@ -134,10 +148,17 @@ public:
     hint_ = new QLabel(this);
     hint_->setObjectName(QStringLiteral("hint"));
     hint_->setEnabled(false);
-    auto* row = qobject_cast<QHBoxLayout*>(layout());
+    hint_->hide();
+    // Number and unit on one line, what it means for the current input under them.
+    auto* outer = qobject_cast<QHBoxLayout*>(layout());
+    auto* column = new QVBoxLayout;
+    column->setSpacing(0);
+    auto* row = new QHBoxLayout;
     row->addWidget(spin_, 1);
     row->addWidget(unit_);
-    row->addWidget(hint_);
+    column->addLayout(row);
+    column->addWidget(hint_);
+    outer->addLayout(column, 1);
     connect(spin_, &QDoubleSpinBox::valueChanged, this, [this] { updateHint(); emit valueChanged(); });
     connect(unit_, &QComboBox::currentIndexChanged, this, [this] { updateHint(); emit valueChanged(); });
     reset();
@@ -165,12 +186,10 @@ public:
 
 private:
   void updateHint() {
-    if (diagonal_ <= 0) {
-      hint_->clear();
-      return;
-    }
-    hint_->setText(relative() ? tr("= %1").arg(spin_->value() / 100.0 * diagonal_, 0, 'g', 4)
-                              : tr("= %1%").arg(spin_->value() / diagonal_ * 100.0, 0, 'g', 4));
+    hint_->setVisible(diagonal_ > 0);
+    if (diagonal_ <= 0) return;
+    hint_->setText(relative() ? tr("= %1 for the current input").arg(spin_->value() / 100.0 * diagonal_, 0, 'g', 4)
+                              : tr("= %1% of its diagonal").arg(spin_->value() / diagonal_ * 100.0, 0, 'g', 4));
   }
   QDoubleSpinBox* spin_;
   QComboBox* unit_;
@@ -182,6 +201,8 @@ class ChoiceEditor : public ParamEditor {
 public:
   ChoiceEditor(const StageInfo& info, ParamSpec spec, QWidget* parent) : ParamEditor(std::move(spec), parent) {
     combo_ = new QComboBox(this);
+    combo_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    combo_->setMinimumContentsLength(10);
     for (const Choice& c : spec_.choices) {
       combo_->addItem(stageText(info, c.label.empty() ? c.value : c.label), QString::fromStdString(c.value));
       if (!c.help.empty()) combo_->setItemData(combo_->count() - 1, stageText(info, c.help), Qt::ToolTipRole);

@@ -20,6 +20,8 @@ StagePanel::StagePanel(Studio& studio, QWidget* parent) : QWidget(parent), studi
   auto* outer = new QVBoxLayout(this);
   stageBox_ = new QComboBox(this);
   stageBox_->setObjectName(QStringLiteral("stageSelector"));
+  stageBox_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+  stageBox_->setMinimumContentsLength(16);
   stageBox_->setToolTip(tr("The stage to run; every stage the loaded plugins provide"));
   for (const StagePtr& s : studio_.registry().stages()) {
     const StageInfo& info = s->info();
@@ -35,6 +37,7 @@ StagePanel::StagePanel(Studio& studio, QWidget* parent) : QWidget(parent), studi
   auto* scroll = new QScrollArea(this);
   scroll->setWidgetResizable(true);
   scroll->setFrameShape(QFrame::NoFrame);
+  scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
   form_ = new QWidget(scroll);
   form_->setLayout(new QVBoxLayout);
   scroll->setWidget(form_);
@@ -122,9 +125,12 @@ void StagePanel::rebuild() {
   if (!info.inputs.empty()) {
     auto* box = new QGroupBox(tr("Inputs"), page);
     inputsLayout_ = new QFormLayout(box);
+    inputsLayout_->setRowWrapPolicy(QFormLayout::WrapLongRows);
     for (const PortSpec& port : info.inputs) {
       auto* combo = new QComboBox(box);
       combo->setObjectName(QStringLiteral("input_") + QString::fromStdString(port.role));
+      combo->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+      combo->setMinimumContentsLength(12);
       combo->setToolTip(QStringLiteral("%1 (%2)").arg(stageText(info, port.help), QString::fromStdString(describeKinds(port.kinds))));
       inputs_.insert(QString::fromStdString(port.role), combo);
       inputsLayout_->addRow(stageText(info, port.label.empty() ? port.role : port.label) + QLatin1Char(':'), combo);
@@ -135,9 +141,12 @@ void StagePanel::rebuild() {
 
   auto* params = new QGroupBox(tr("Parameters"), page);
   auto* basic = new QFormLayout(params);
+  // In a narrow dock a field goes under its label rather than off the edge.
+  basic->setRowWrapPolicy(QFormLayout::WrapLongRows);
   advanced_ = new QWidget(params);
   advanced_->setObjectName(QStringLiteral("advanced"));
   auto* adv = new QFormLayout(advanced_);
+  adv->setRowWrapPolicy(QFormLayout::WrapLongRows);
   adv->setContentsMargins(0, 0, 0, 0);
   const auto& remembered = remembered_.value(stageId_);
   int advancedCount = 0;
@@ -175,14 +184,17 @@ void StagePanel::rebuild() {
   col->addWidget(params);
 
   if (!info.outputs.empty() && !info.inputs.empty()) {
-    auto* out = new QGroupBox(tr("Result"), page);
+    auto* out = new QGroupBox(tr("Output"), page);
     auto* l = new QFormLayout(out);
+    l->setRowWrapPolicy(QFormLayout::WrapLongRows);
     resultMode_ = new QComboBox(out);
     resultMode_->setObjectName(QStringLiteral("resultMode"));
+    resultMode_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    resultMode_->setMinimumContentsLength(12);
     resultMode_->addItem(tr("New model under the input"), false);
     resultMode_->addItem(tr("Replace the input's data"), true);
     resultMode_->setToolTip(tr("Either way the step can be undone"));
-    l->addRow(tr("Put the result in:"), resultMode_);
+    l->addRow(tr("Result:"), resultMode_);
     col->addWidget(out);
   }
   col->addStretch(1);

@@ -4,6 +4,9 @@
 
 #include <QPainter>
 
+#include <cmath>
+#include <vector>
+
 namespace bimesh::studio {
 
 ColorLegend::ColorLegend(QWidget* parent) : QWidget(parent) {
@@ -32,11 +35,13 @@ void ColorLegend::paintEvent(QPaintEvent*) {
   p.setPen(palette().color(QPalette::Mid));
   p.drawRect(bar.adjusted(0, 0, -1, -1));
   p.setPen(palette().color(QPalette::WindowText));
-  const int ticks = 6;
-  for (int i = 0; i <= ticks; ++i) {
-    const double v = lo_ + (hi_ - lo_) * i / ticks;
-    const int x = bar.left() + bar.width() * i / ticks;
-    const QString label = QString::number(v, 'f', 0) + QChar(0x00B0);
+  // A label every 10°, and the upper end.
+  std::vector<double> ticks;
+  for (double v = std::ceil(lo_ / 10) * 10; v < hi_ - 2; v += 10) ticks.push_back(v);
+  ticks.push_back(hi_);
+  for (double v : ticks) {
+    const int x = bar.left() + int(bar.width() * (v - lo_) / std::max(1e-9, hi_ - lo_));
+    const QString label = QString::number(v, 'f', v == std::round(v) ? 0 : 1) + QChar(0x00B0);
     const int w = fontMetrics().horizontalAdvance(label);
     p.drawText(QPoint(std::clamp(x - w / 2, 0, width() - w), bar.bottom() + h + 2), label);
   }

@@ -6,6 +6,7 @@
 #include <QtCharts/QBarCategoryAxis>
 #include <QtCharts/QBarSeries>
 #include <QtCharts/QBarSet>
+#include <QtCharts/QCategoryAxis>
 #include <QtCharts/QChart>
 #include <QtCharts/QChartView>
 #include <QtCharts/QLineSeries>
@@ -28,6 +29,7 @@ struct QualityDock::Chart {
   QChartView* view = nullptr;
   std::vector<qint64> bars;
   double width = 5;
+  QBarSet* set = nullptr;
 };
 
 QualityDock::QualityDock(Document& doc, QualityCache& cache, QWidget* parent)
@@ -72,6 +74,7 @@ QualityDock::QualityDock(Document& doc, QualityCache& cache, QWidget* parent)
   connect(binWidth_, &QComboBox::currentIndexChanged, this, &QualityDock::rebuildChart);
   connect(clear, &QPushButton::clicked, this, [this] {
     highlight_->clear();
+    if (chart_->set) chart_->set->deselectAllBars();
     emit highlightCleared();
   });
   connect(&cache_, &QualityCache::ready, this, [this](const void* identity) {
@@ -107,7 +110,7 @@ void QualityDock::refresh() {
     title_->setText(tr("Measuring %1…").arg(m->name.toHtmlEscaped()));
   } else {
     const bool tets = report_->kind == DataKind::TetMesh;
-    title_->setText(tr("<b>%1</b>: %2 angles, min <b>%3°</b>, max <b>%4°</b>")
+    title_->setText(tr("<b>%1</b>: %2 angles, min <b style='color:#d32f2f'>%3°</b>, max <b style='color:#f57c00'>%4°</b>")
                         .arg(m->name.toHtmlEscaped(), tets ? tr("dihedral") : tr("triangle"))
                         .arg(report_->min, 0, 'f', 2)
                         .arg(report_->max, 0, 'f', 2));
@@ -127,6 +130,7 @@ void QualityDock::rebuildChart() {
     delete a;
   }
   chart_->bars.clear();
+  chart_->set = nullptr;
   if (!report_) return;
   const int width = binWidth_->currentData().toInt();
   chart_->width = width;
@@ -147,40 +151,43 @@ void QualityDock::rebuildChart() {
   series->setBarWidth(0.95);
   series->append(set);
   chart->addSeries(series);
-  // Category labels every 30°; the others are distinct invisible names.
+  // Bars sit on a hidden category axis; a degree axis over the same width labels them.
   QStringList categories;
-  for (int i = 0; i < n; ++i)
-    categories << ((i * width) % 30 == 0 ? QStringLiteral("%1°").arg(i * width) : QString(i + 1, QChar(0x200B)));
+  for (int i = 0; i < n; ++i) categories << QString::number(i);
   auto* x = new QBarCategoryAxis;
   x->append(categories);
+  x->setVisible(false);
   auto* y = new QValueAxis;
   y->setRange(0, double(most) * 1.08);
   y->setLabelFormat(QStringLiteral("%d"));
+  y->setTickCount(5);
+  // Labels with a degree sign: a category axis with its labels on the values.
+  auto* degrees = new QCategoryAxis;
+  degrees->setRange(0, 180);
+  degrees->setStartValue(0);
+  for (int d = 0; d <= 180; d += 30) degrees->append(QStringLiteral("%1°").arg(d), d);
+  degrees->setLabelsPosition(QCategoryAxis::AxisLabelsPositionOnValue);
   chart->addAxis(x, Qt::AlignBottom);
+  chart->addAxis(degrees, Qt::AlignBottom);
   chart->addAxis(y, Qt::AlignLeft);
   series->attachAxis(x);
   series->attachAxis(y);
+  set->setSelectedColor(QColor(0xff, 0x40, 0xff));
 
-  // The minimum and maximum, as vertical lines on a degree axis aligned with the bars.
-  auto* degrees = new QValueAxis;
-  degrees->setRange(0, 180);
-  degrees->setVisible(false);
-  chart->addAxis(degrees, Qt::AlignTop);
-  auto marker = [&](double at, const QColor& color, const QString& name) {
+  // The minimum and maximum, as vertical lines.
+  auto marker = [&](double at, const QColor& color) {
     auto* line = new QLineSeries;
-    line->setName(name);
     line->append(at, 0);
     line->append(at, double(most) * 1.08);
-    QPen pen(color, 2, Qt::DashLine);
-    line->setPen(pen);
+    line->setPen(QPen(color, 2, Qt::DashLine));
     chart->addSeries(line);
     line->attachAxis(degrees);
     line->attachAxis(y);
   };
-  marker(report_->min, QColor(0xd3, 0x2f, 0x2f), tr("minimum %1°").arg(report_->min, 0, 'f', 2));
-  marker(report_->max, QColor(0xf5, 0x7c, 0x00), tr("maximum %1°").arg(report_->max, 0, 'f', 2));
-  chart->legend()->setVisible(true);
-  chart->legend()->setAlignment(Qt::AlignBottom);
+  marker(report_->min, QColor(0xd3, 0x2f, 0x2f));
+  marker(report_->max, QColor(0xf5, 0x7c, 0x00));
+  chart->legend()->setVisible(false);
+  chart_->set = set;
   connect(set, &QBarSet::clicked, this, &QualityDock::clickBar);
   connect(set, &QBarSet::hovered, this, [this, width](bool on, int index) {
     if (on && index >= 0 && std::size_t(index) < chart_->bars.size())
@@ -195,6 +202,10 @@ void QualityDock::clickBar(int index) {
   if (!report_ || index < 0 || std::size_t(index) >= chart_->bars.size()) return;
   const double lo = index * chart_->width, hi = lo + chart_->width;
   std::vector<std::int32_t> elements = elementsWithAngleIn(*report_, lo, hi);
+  if (chart_->set) {
+    chart_->set->deselectAllBars();
+    chart_->set->selectBar(index);
+  }
   const bool tets = report_->kind == DataKind::TetMesh;
   highlight_->setText(tr("Highlighted %1 %2 with an angle between %3° and %4° (drawn on top, in magenta).")
                           .arg(elements.size())

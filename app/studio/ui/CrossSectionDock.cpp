@@ -53,13 +53,17 @@ CrossSectionDock::CrossSectionDock(QWidget* parent) : QWidget(parent) {
   form->addRow(cells_);
 
   auto changed = [this] { emitPlane(); };
-  connect(enabled_, &QCheckBox::toggled, this, changed);
+  connect(enabled_, &QCheckBox::toggled, this, [this](bool on) {
+    if (on) faceTheViewer();
+    emitPlane();
+  });
   connect(orientation_, &QComboBox::currentIndexChanged, this, [this] {
     const bool custom = orientation_->currentIndex() == 4;
     azimuth_->setEnabled(custom);
     elevation_->setEnabled(custom);
     // The normal points away from the viewer: the near half goes, the cut faces the camera.
     if (orientation_->currentIndex() == 3 && viewDirection_) frozenView_ = viewDirection_();
+    faceTheViewer();
     emitPlane();
   });
   connect(useView, &QPushButton::clicked, this, [this] {
@@ -92,11 +96,19 @@ void CrossSectionDock::setEnabledCut(bool on) { enabled_->setChecked(on); }
 void CrossSectionDock::setOrientation(int index) { orientation_->setCurrentIndex(index); }
 void CrossSectionDock::setDepth(double fraction) { depth_->setValue(int(std::lround(std::clamp(fraction, 0.0, 1.0) * 1000))); }
 
+void CrossSectionDock::faceTheViewer() {
+  // An axis plane keeps the half away from the camera, so the cut faces the viewer; the sign
+  // is fixed now and does not flip as the camera moves on.
+  const int i = orientation_->currentIndex();
+  if (i > 2 || !viewDirection_) return;
+  axisSign_ = Vec3::Unit(i).dot(viewDirection_()) >= 0 ? 1.0 : -1.0;
+}
+
 Vec3 CrossSectionDock::normal() const {
   switch (orientation_->currentIndex()) {
-    case 0: return Vec3::UnitX();
-    case 1: return Vec3::UnitY();
-    case 2: return Vec3::UnitZ();
+    case 0: return axisSign_ * Vec3::UnitX();
+    case 1: return axisSign_ * Vec3::UnitY();
+    case 2: return axisSign_ * Vec3::UnitZ();
     case 3: return frozenView_.normalized();
     default: {
       const double az = azimuth_->value() * M_PI / 180.0, el = elevation_->value() * M_PI / 180.0;

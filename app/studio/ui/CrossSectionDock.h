@@ -34,7 +34,9 @@ signals:
 
 private:
   void emitPlane();
+  void faceTheViewer();
   Vec3 normal() const;
+  double axisSign_ = 1.0;
   BoundingBox bounds_;
   std::function<Vec3()> viewDirection_;
   Vec3 frozenView_ = Vec3::UnitX();

@@ -342,7 +342,12 @@ void MainWindow::buildDocks() {
   tabifyDockWidget(qualityDock_, crossDock_);
   panelDock_->raise();
   info_ = new InfoDock(doc, studio_.log(), this);
-  dock(tr("Information and Log"), QStringLiteral("infoDock"), info_, Qt::BottomDockWidgetArea);
+  QDockWidget* infoDock = dock(tr("Information and Log"), QStringLiteral("infoDock"), info_, Qt::BottomDockWidgetArea);
+  // Side panels run the full height; the log stays a strip under the 3D view.
+  setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);
+  setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
+  resizeDocks({infoDock}, {150}, Qt::Vertical);
+  resizeDocks({panelDock_, findChild<QDockWidget*>(QStringLiteral("modelsDock"))}, {390, 270}, Qt::Horizontal);
   connect(models_, &ModelsDock::currentModelChanged, this, &MainWindow::setCurrentModel);
 }
 

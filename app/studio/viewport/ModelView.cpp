@@ -26,7 +26,7 @@ using Kind = SceneMaterials::Kind;
 
 namespace {
 
-QColor darker(const QColor& c) { return QColor::fromRgbF(c.redF() * 0.3f, c.greenF() * 0.3f, c.blueF() * 0.3f); }
+QColor darker(const QColor& c) { return QColor::fromRgbF(c.redF() * 0.45f, c.greenF() * 0.45f, c.blueF() * 0.45f); }
 
 const QColor kSelectionColor(0xe5, 0x39, 0x35);
 const QColor kPreviewColor(0xff, 0x8a, 0x65);
@@ -41,11 +41,12 @@ ModelView::ModelView(QEntity* sceneRoot, QEntity* overlayRoot, SceneMaterials& m
   overlayRoot_ = new QEntity(overlayRoot);
   using L = GpuGeometry::Layout;
   faces_ = makePiece(root_, int(Kind::Surface), Qt::white, L::Triangles);
+  soup_ = makePiece(root_, int(Kind::Surface), Qt::white, L::Soup);
   edges_ = makePiece(root_, int(Kind::Lines), Qt::black, L::Lines);
   points_ = makePiece(root_, int(Kind::Points), Qt::white, L::Points);
-  selection_ = makePiece(root_, int(Kind::Overlay), kSelectionColor, L::Triangles);
-  preview_ = makePiece(root_, int(Kind::Overlay), kPreviewColor, L::Triangles);
-  highlight_ = makePiece(overlayRoot_, int(Kind::Overlay), kHighlightColor, L::Triangles);
+  selection_ = makePiece(root_, int(Kind::Overlay), kSelectionColor, L::Soup);
+  preview_ = makePiece(root_, int(Kind::Overlay), kPreviewColor, L::Soup);
+  highlight_ = makePiece(overlayRoot_, int(Kind::Overlay), kHighlightColor, L::Soup);
   box_ = makePiece(root_, int(Kind::Lines), kBoxColor, L::Lines);
   for (Piece* p : {&edges_, &points_, &box_}) materials_.setClipExempt(p->material, p == &box_);
   refreshVisibility();
@@ -62,7 +63,7 @@ ModelView::Piece ModelView::makePiece(QEntity* root, int kind, const QColor& col
   p.entity = new QEntity(root);
   p.renderer = new QGeometryRenderer(p.entity);
   p.gpu = std::make_shared<GpuGeometry>(p.renderer, layout);
-  p.material = materials_.create(Kind(kind), color, p.entity);
+  p.material = materials_.create(Kind(kind), color, p.entity, layout == GpuGeometry::Layout::Soup);
   p.entity->addComponent(p.renderer);
   p.entity->addComponent(p.material);
   return p;
@@ -89,9 +90,11 @@ void ModelView::update(const State& s) {
   if (dataChanged) setLines(box_, boxLines(s.data.bounds()));
 
   SceneMaterials::setColor(faces_.material, s.color);
+  SceneMaterials::setColor(soup_.material, s.color);
   SceneMaterials::setColor(points_.material, s.color);
   SceneMaterials::setColor(edges_.material, s.mode == DisplayMode::Edges ? s.color : darker(s.color));
   materials_.setClipExempt(faces_.material, isTets && s.clip.cells);
+  materials_.setClipExempt(soup_.material, isTets && s.clip.cells);
   materials_.setClipExempt(edges_.material, isTets && s.clip.cells);
   refreshVisibility();
 }
@@ -100,7 +103,9 @@ void ModelView::refreshVisibility() {
   const DisplayMode m = state_.mode;
   const bool v = state_.visible;
   const bool molecule = state_.data.kind() == DataKind::Molecule;
-  faces_.gpu->setVisible(v && faces_.hasGeometry && (m == DisplayMode::Faces || m == DisplayMode::FacesAndEdges));
+  const bool faces = m == DisplayMode::Faces || m == DisplayMode::FacesAndEdges;
+  faces_.gpu->setVisible(v && faces_.hasGeometry && faces);
+  soup_.gpu->setVisible(v && soup_.hasGeometry && faces);
   edges_.gpu->setVisible(v && edges_.hasGeometry && (m == DisplayMode::Edges || m == DisplayMode::FacesAndEdges));
   points_.gpu->setVisible(v && points_.hasGeometry && (m == DisplayMode::Points || molecule));
   selection_.gpu->setVisible(v && selection_.hasGeometry);
@@ -133,6 +138,7 @@ void ModelView::buildMain() {
         neighborsOf_ = data.identity();
       }
       setTriangles(faces_, b.arrays);
+      setSoup(soup_, b.arrays);
       setLines(edges_, b.arrays);
       setPoints(points_, b.arrays);
       haveEdges_ = wantEdges;
@@ -178,12 +184,13 @@ void ModelView::buildOverlay(Piece& piece, std::vector<std::int32_t> elements, i
   int* counter = &generationRef;
   connect(watcher, &QFutureWatcher<RenderArrays>::finished, this, [this, watcher, generation, target, counter] {
     watcher->deleteLater();
-    if (generation == *counter) setTriangles(*target, watcher->result());
+    if (generation == *counter) setSoup(*target, watcher->result());
     finishedOne();
   });
   watcher->setFuture(QtConcurrent::run(pool_, [data, elements = std::move(elements)] {
     RenderStyle style;
     style.edges = false;
+    style.soup = true;
     return buildRenderArrays(elementTriangles(data, elements), style);
   }));
 }
@@ -191,12 +198,12 @@ void ModelView::buildOverlay(Piece& piece, std::vector<std::int32_t> elements, i
 GpuGeometry::GpuGeometry(QGeometryRenderer* renderer, Layout layout) : renderer_(renderer), layout_(layout) {
   auto* g = new Qt3DCore::QGeometry(renderer);
   vertices_ = new Qt3DCore::QBuffer(g);
-  auto attribute = [&](const QString& name, uint offset, uint stride) {
+  auto attribute = [&](const QString& name, QAttribute::VertexBaseType type, uint size, uint offset, uint stride) {
     auto* a = new QAttribute(g);
     a->setName(name);
     a->setAttributeType(QAttribute::VertexAttribute);
-    a->setVertexBaseType(QAttribute::Float);
-    a->setVertexSize(3);
+    a->setVertexBaseType(type);  // integer types reach the shader normalized to [0, 1]
+    a->setVertexSize(size);
     a->setBuffer(vertices_);
     a->setByteOffset(offset);
     a->setByteStride(stride);
@@ -205,15 +212,20 @@ GpuGeometry::GpuGeometry(QGeometryRenderer* renderer, Layout layout) : renderer_
     vertexAttributes_.push_back(a);
     return a;
   };
-  if (layout == Layout::Triangles) {
-    constexpr uint stride = RenderArrays::kFloatsPerVertex * sizeof(float);
-    g->setBoundingVolumePositionAttribute(attribute(QAttribute::defaultPositionAttributeName(), 0, stride));
-    attribute(QAttribute::defaultNormalAttributeName(), 12, stride);
-    attribute(QAttribute::defaultColorAttributeName(), 24, stride);
-  } else {
-    g->setBoundingVolumePositionAttribute(attribute(QAttribute::defaultPositionAttributeName(), 0, 12));
+  const QString position = QAttribute::defaultPositionAttributeName();
+  switch (layout) {
+    case Layout::Triangles:
+      g->setBoundingVolumePositionAttribute(attribute(position, QAttribute::Float, 3, 0, RenderArrays::kIndexedStride));
+      attribute(QAttribute::defaultNormalAttributeName(), QAttribute::Float, 3, 12, RenderArrays::kIndexedStride);
+      break;
+    case Layout::Soup:
+      g->setBoundingVolumePositionAttribute(attribute(position, QAttribute::Float, 3, 0, RenderArrays::kSoupStride));
+      attribute(QAttribute::defaultColorAttributeName(), QAttribute::UnsignedByte, 4, 12, RenderArrays::kSoupStride);
+      break;
+    case Layout::Lines:
+    case Layout::Points: g->setBoundingVolumePositionAttribute(attribute(position, QAttribute::Float, 3, 0, 12)); break;
   }
-  if (layout != Layout::Points) {
+  if (layout == Layout::Triangles || layout == Layout::Lines) {
     indices_ = new Qt3DCore::QBuffer(g);
     index_ = new QAttribute(g);
     index_->setAttributeType(QAttribute::IndexAttribute);
@@ -222,9 +234,9 @@ GpuGeometry::GpuGeometry(QGeometryRenderer* renderer, Layout layout) : renderer_
     index_->setCount(0);
     g->addAttribute(index_);
   }
-  renderer->setPrimitiveType(layout == Layout::Triangles ? QGeometryRenderer::Triangles
-                             : layout == Layout::Lines   ? QGeometryRenderer::Lines
-                                                         : QGeometryRenderer::Points);
+  renderer->setPrimitiveType(layout == Layout::Lines    ? QGeometryRenderer::Lines
+                             : layout == Layout::Points ? QGeometryRenderer::Points
+                                                        : QGeometryRenderer::Triangles);
   renderer->setVertexCount(0);
   renderer->setGeometry(g);
 }
@@ -238,6 +250,10 @@ bool GpuGeometry::upload(const RenderArrays& a) {
       vertices_->setData(a.vertices);
       indices_->setData(a.indices);
       break;
+    case Layout::Soup:
+      vertexCount = drawCount = a.soupVertexCount;
+      vertices_->setData(a.soup);
+      break;
     case Layout::Lines:
       vertexCount = a.pointCount;
       drawCount = a.edgeIndexCount;
@@ -245,8 +261,7 @@ bool GpuGeometry::upload(const RenderArrays& a) {
       indices_->setData(a.edges);
       break;
     case Layout::Points:
-      vertexCount = a.pointCount;
-      drawCount = a.pointCount;
+      vertexCount = drawCount = a.pointCount;
       vertices_->setData(a.points);
       break;
   }
@@ -269,9 +284,12 @@ void GpuGeometry::applyCounts() {
   renderer_->setVertexCount(visible_ ? int(drawCount_) : 0);
 }
 
-void ModelView::setTriangles(Piece& p, const RenderArrays& a) {
+void ModelView::setTriangles(Piece& p, const RenderArrays& a) { p.hasGeometry = p.gpu->upload(a); }
+
+void ModelView::setSoup(Piece& p, const RenderArrays& a) {
   p.hasGeometry = p.gpu->upload(a);
-  if (&p == &faces_) SceneMaterials::setQualityColors(p.material, state_.qualityColors && state_.quality);
+  if (&p == &soup_)
+    SceneMaterials::setColorMode(p.material, state_.qualityColors && state_.quality ? SceneMaterials::PerVertex : SceneMaterials::Tinted);
 }
 
 void ModelView::setLines(Piece& p, const RenderArrays& a) { p.hasGeometry = p.gpu->upload(a); }

@@ -35,7 +35,7 @@ struct QualityReport;
 // made in).
 class GpuGeometry {
 public:
-  enum class Layout { Triangles, Lines, Points };
+  enum class Layout { Triangles, Soup, Lines, Points };
   GpuGeometry(Qt3DRender::QGeometryRenderer* renderer, Layout layout);
   // False when there is nothing to draw.
   bool upload(const RenderArrays& arrays);
@@ -96,6 +96,7 @@ private:
     std::shared_ptr<const TetAdjacency> neighbors;
   };
   Piece makePiece(Qt3DCore::QEntity* root, int kind, const QColor& color, GpuGeometry::Layout layout);
+  void setSoup(Piece& piece, const RenderArrays& a);
   void buildMain();
   void buildOverlay(Piece& piece, std::vector<std::int32_t> elements, int& generation);
   void setTriangles(Piece& piece, const RenderArrays& a);
@@ -108,7 +109,7 @@ private:
   QThreadPool* pool_;
   Qt3DCore::QEntity* root_;
   Qt3DCore::QEntity* overlayRoot_;
-  Piece faces_, edges_, points_, selection_, preview_, highlight_, box_;
+  Piece faces_, soup_, edges_, points_, selection_, preview_, highlight_, box_;
   State state_;
   bool haveEdges_ = false;
   bool first_ = true;

@@ -33,60 +33,57 @@ RenderArrays buildRenderArrays(const DisplayTriangles& dt, const RenderStyle& st
   out.triangleCount = dt.triangles.size();
   putPoints(dt.positions, out);
 
-  // Area-weighted vertex normals: smooth shading uses them; flat shading is done per pixel.
-  std::vector<F3> normals(dt.positions.size(), F3{0, 0, 0});
-  for (const auto& t : dt.triangles) {
-    const F3 n = cross(sub(dt.positions[t[1]], dt.positions[t[0]]), sub(dt.positions[t[2]], dt.positions[t[0]]));
-    for (std::uint32_t v : t)
-      for (int k = 0; k < 3; ++k) normals[v][k] += n[k];
-  }
-  for (F3& n : normals) {
-    const float len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-    if (len > 0) n = {n[0] / len, n[1] / len, n[2] / len};
-    else n = {0, 0, 1};
-  }
-
-  const bool perTriangle = style.qualityColors || std::any_of(dt.interior.begin(), dt.interior.end(), [](std::uint8_t i) { return i != 0; });
-  auto colorOf = [&](std::size_t tri) -> F3 {
-    if (style.qualityColors) {
-      const float v = tri < dt.values.size() ? dt.values[tri] : NAN;
-      if (!std::isfinite(v)) return {0.5f, 0.5f, 0.5f};
-      const QColor c = qualityColor((v - style.qualityLo) / std::max(1e-9, style.qualityHi - style.qualityLo));
-      return {float(c.redF()), float(c.greenF()), float(c.blueF())};
+  const bool perTriangle = style.soup || style.qualityColors ||
+                           std::any_of(dt.interior.begin(), dt.interior.end(), [](std::uint8_t i) { return i != 0; });
+  if (perTriangle) {
+    // Flat shading needs no normals: the fragment shader takes them from the derivatives.
+    auto rgba = [](float r, float g, float b) {
+      auto byte = [](float v) { return std::uint32_t(std::lround(std::clamp(v, 0.f, 1.f) * 255.f)); };
+      return byte(r) | byte(g) << 8 | byte(b) << 16 | 0xffu << 24;
+    };
+    const std::uint32_t surface = rgba(kSurfaceTint[0], kSurfaceTint[1], kSurfaceTint[2]);
+    const std::uint32_t interior = rgba(kInteriorTint[0], kInteriorTint[1], kInteriorTint[2]);
+    out.soupVertexCount = std::uint32_t(dt.triangles.size() * 3);
+    out.soup.resize(qsizetype(std::size_t(out.soupVertexCount) * RenderArrays::kSoupStride));
+    char* v = out.soup.data();
+    for (std::size_t t = 0; t < dt.triangles.size(); ++t) {
+      std::uint32_t c = t < dt.interior.size() && dt.interior[t] ? interior : surface;
+      if (style.qualityColors) {
+        const float value = t < dt.values.size() ? dt.values[t] : NAN;
+        if (!std::isfinite(value)) {
+          c = rgba(0.5f, 0.5f, 0.5f);
+        } else {
+          const QColor q = qualityColor((value - style.qualityLo) / std::max(1e-9, style.qualityHi - style.qualityLo));
+          c = rgba(float(q.redF()), float(q.greenF()), float(q.blueF()));
+        }
+      }
+      for (std::uint32_t p : dt.triangles[t]) {
+        std::memcpy(v, dt.positions[p].data(), 12);
+        std::memcpy(v + 12, &c, 4);
+        v += RenderArrays::kSoupStride;
+      }
     }
-    return tri < dt.interior.size() && dt.interior[tri] ? kInteriorTint : kSurfaceTint;
-  };
-  constexpr int kStride = RenderArrays::kFloatsPerVertex;
-  if (!perTriangle) {
+  } else {
+    // Area-weighted vertex normals, for smooth shading.
+    std::vector<F3> normals(dt.positions.size(), F3{0, 0, 0});
+    for (const auto& t : dt.triangles) {
+      const F3 n = cross(sub(dt.positions[t[1]], dt.positions[t[0]]), sub(dt.positions[t[2]], dt.positions[t[0]]));
+      for (std::uint32_t v : t)
+        for (int k = 0; k < 3; ++k) normals[v][k] += n[k];
+    }
     out.vertexCount = std::uint32_t(dt.positions.size());
-    out.vertices.resize(qsizetype(dt.positions.size() * kStride * sizeof(float)));
+    out.vertices.resize(qsizetype(dt.positions.size() * RenderArrays::kIndexedStride));
     auto* v = reinterpret_cast<float*>(out.vertices.data());
-    for (std::size_t i = 0; i < dt.positions.size(); ++i, v += kStride) {
+    for (std::size_t i = 0; i < dt.positions.size(); ++i, v += 6) {
+      F3 n = normals[i];
+      const float len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+      n = len > 0 ? F3{n[0] / len, n[1] / len, n[2] / len} : F3{0, 0, 1};
       std::copy(dt.positions[i].begin(), dt.positions[i].end(), v);
-      std::copy(normals[i].begin(), normals[i].end(), v + 3);
-      std::copy(kSurfaceTint.begin(), kSurfaceTint.end(), v + 6);
+      std::copy(n.begin(), n.end(), v + 3);
     }
     out.indexCount = std::uint32_t(dt.triangles.size() * 3);
     out.indices.resize(qsizetype(out.indexCount * sizeof(std::uint32_t)));
     std::memcpy(out.indices.data(), dt.triangles.data(), out.indexCount * sizeof(std::uint32_t));
-  } else {
-    out.vertexCount = std::uint32_t(dt.triangles.size() * 3);
-    out.vertices.resize(qsizetype(std::size_t(out.vertexCount) * kStride * sizeof(float)));
-    auto* v = reinterpret_cast<float*>(out.vertices.data());
-    for (std::size_t t = 0; t < dt.triangles.size(); ++t) {
-      const F3 c = colorOf(t);
-      for (std::uint32_t p : dt.triangles[t]) {
-        std::copy(dt.positions[p].begin(), dt.positions[p].end(), v);
-        std::copy(normals[p].begin(), normals[p].end(), v + 3);
-        std::copy(c.begin(), c.end(), v + 6);
-        v += kStride;
-      }
-    }
-    // Always indexed, so the GPU side keeps one layout and never swaps geometry nodes.
-    out.indexCount = out.vertexCount;
-    out.indices.resize(qsizetype(out.indexCount * sizeof(std::uint32_t)));
-    auto* idx = reinterpret_cast<std::uint32_t*>(out.indices.data());
-    for (std::uint32_t i = 0; i < out.indexCount; ++i) idx[i] = i;
   }
 
   if (style.edges) {
@@ -139,6 +136,16 @@ RenderArrays planeFrame(const Vec3& normalIn, double offset, const Vec3& center,
   out.edgeIndexCount = 8;
   out.edges = QByteArray(reinterpret_cast<const char*>(pairs), sizeof pairs);
   return out;
+}
+
+RenderArrays screenQuad() {
+  DisplayTriangles dt;
+  dt.positions = {{-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}};
+  dt.triangles = {{0, 1, 2}, {0, 2, 3}};
+  RenderStyle style;
+  style.soup = true;
+  style.edges = false;
+  return buildRenderArrays(dt, style);
 }
 
 RenderArrays pointArrays(const std::vector<std::array<float, 3>>& points) {

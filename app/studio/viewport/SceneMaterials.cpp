@@ -24,7 +24,7 @@ namespace {
 const char* const kLitVertex = R"(#version 330 core
 in vec3 vertexPosition;
 in vec3 vertexNormal;
-in vec3 vertexColor;
+in vec4 vertexColor;
 out vec3 worldPosition;
 out vec3 worldNormal;
 out vec3 color;
@@ -32,11 +32,11 @@ uniform mat4 modelMatrix;
 uniform mat3 modelNormalMatrix;
 uniform mat4 modelViewProjection;
 uniform vec3 baseColor;
-uniform float qualityColors;
+uniform float colorMode;  // 0: the model's colour, 1: tinted per vertex, 2: the vertex colour
 void main() {
   worldPosition = (modelMatrix * vec4(vertexPosition, 1.0)).xyz;
   worldNormal = modelNormalMatrix * vertexNormal;
-  color = qualityColors > 0.5 ? vertexColor : baseColor * vertexColor;
+  color = colorMode > 1.5 ? vertexColor.rgb : colorMode > 0.5 ? baseColor * vertexColor.rgb : baseColor;
   gl_Position = modelViewProjection * vec4(vertexPosition, 1.0);
 }
 )";
@@ -164,14 +164,17 @@ SceneMaterials::SceneMaterials(Qt3DCore::QNode* parent) {
   setBackground(QColor(0x5b, 0x63, 0x78), QColor(0x1f, 0x23, 0x2d));
 }
 
-QMaterial* SceneMaterials::create(Kind kind, const QColor& color, Qt3DCore::QNode* parent) {
+QMaterial* SceneMaterials::create(Kind kind, const QColor& color, Qt3DCore::QNode* parent, bool soup) {
   // Every parameter a material needs exists from the start with a value; only values change.
   auto* m = new QMaterial(parent);
   m->setEffect(effects_[int(kind)]);
   if (kind != Kind::Background) {
     m->addParameter(new QParameter(QStringLiteral("baseColor"), rgb(color), m));
     m->addParameter(new QParameter(QStringLiteral("clipEnabled"), clip_.enabled ? 1.0f : 0.0f, m));
-    if (kind == Kind::Surface || kind == Kind::Overlay) m->addParameter(new QParameter(QStringLiteral("qualityColors"), 0.0f, m));
+    if (kind == Kind::Surface || kind == Kind::Overlay)
+      m->addParameter(new QParameter(QStringLiteral("colorMode"), float(soup && kind == Kind::Surface ? ColorMode::Tinted : ColorMode::Base), m));
+    // A soup has no normals: always flat (overrides the effect's shading switch).
+    if (soup) m->addParameter(new QParameter(QStringLiteral("flatShading"), 1.0f, m));
     materials_.removeAll(nullptr);  // materials of removed models
     materials_.append(m);
   }
@@ -182,8 +185,8 @@ void SceneMaterials::setColor(QMaterial* m, const QColor& color) {
   if (QParameter* p = parameterNamed(m, QStringLiteral("baseColor"))) p->setValue(rgb(color));
 }
 
-void SceneMaterials::setQualityColors(QMaterial* m, bool on) {
-  if (QParameter* p = parameterNamed(m, QStringLiteral("qualityColors"))) p->setValue(on ? 1.0f : 0.0f);
+void SceneMaterials::setColorMode(QMaterial* m, ColorMode mode) {
+  if (QParameter* p = parameterNamed(m, QStringLiteral("colorMode"))) p->setValue(float(mode));
 }
 
 void SceneMaterials::setClipExempt(QMaterial* m, bool exempt) {

@@ -25,11 +25,13 @@ namespace bimesh::studio {
 class SceneMaterials {
 public:
   enum class Kind { Surface, Overlay, Lines, Points, Background };
+  enum ColorMode { Base = 0, Tinted = 1, PerVertex = 2 };
   explicit SceneMaterials(Qt3DCore::QNode* parent);
 
-  Qt3DRender::QMaterial* create(Kind kind, const QColor& color, Qt3DCore::QNode* parent);
+  // `soup`: for per-corner geometry without normals (always flat, colours per vertex).
+  Qt3DRender::QMaterial* create(Kind kind, const QColor& color, Qt3DCore::QNode* parent, bool soup = false);
   static void setColor(Qt3DRender::QMaterial* material, const QColor& color);
-  static void setQualityColors(Qt3DRender::QMaterial* material, bool on);
+  static void setColorMode(Qt3DRender::QMaterial* material, ColorMode mode);
   // Tet meshes cut into cells must not be clipped again by the shader.
   void setClipExempt(Qt3DRender::QMaterial* material, bool exempt);
 

@@ -129,16 +129,9 @@ struct Viewport::Private {
 
     // A full-screen pair of triangles behind everything: the gradient.
     {
-      RenderArrays quad;
-      const float v[] = {-1, -1, 0, 0, 0, 1, 1, 1, 1, 1, -1, 0, 0, 0, 1, 1, 1, 1, 1, 1, 0, 0, 0, 1, 1, 1, 1,
-                         -1, -1, 0, 0, 0, 1, 1, 1, 1, 1, 1, 0, 0, 0, 1, 1, 1, 1, -1, 1, 0, 0, 0, 1, 1, 1, 1};
-      quad.vertices = QByteArray(reinterpret_cast<const char*>(v), sizeof v);
-      quad.vertexCount = 6;
-      quad.indices = QByteArray(reinterpret_cast<const char*>(std::array<std::uint32_t, 6>{0, 1, 2, 3, 4, 5}.data()), 6 * sizeof(std::uint32_t));
-      quad.indexCount = 6;
       auto* renderer = new QGeometryRenderer(background);
-      backgroundGpu = std::make_unique<GpuGeometry>(renderer, GpuGeometry::Layout::Triangles);
-      backgroundGpu->upload(quad);
+      backgroundGpu = std::make_unique<GpuGeometry>(renderer, GpuGeometry::Layout::Soup);
+      backgroundGpu->upload(screenQuad());
       background->addComponent(renderer);
       background->addComponent(materials->create(SceneMaterials::Kind::Background, Qt::black, background));
     }
@@ -146,7 +139,7 @@ struct Viewport::Private {
     planeEntity = new QEntity(sceneRoot);
     planeRenderer = new QGeometryRenderer(planeEntity);
     planeGpu = std::make_unique<GpuGeometry>(planeRenderer, GpuGeometry::Layout::Lines);
-    QMaterial* planeMaterial = materials->create(SceneMaterials::Kind::Lines, QColor(0xff, 0xd5, 0x4f), planeEntity);
+    QMaterial* planeMaterial = materials->create(SceneMaterials::Kind::Lines, QColor(0xc9, 0xa8, 0x4c), planeEntity);
     materials->setClipExempt(planeMaterial, true);
     planeEntity->addComponent(planeRenderer);
     planeEntity->addComponent(planeMaterial);
@@ -260,7 +253,7 @@ struct Viewport::Private {
   void updatePlaneFrame() {
     const BoundingBox b = sceneBounds();
     const bool on = clip.enabled && !b.empty();
-    planeGpu->setVisible(on && planeGpu->upload(planeFrame(clip.normal, clip.offset, b.center(), b.diagonal())));
+    planeGpu->setVisible(on && planeGpu->upload(planeFrame(clip.normal, clip.offset, b.center(), 0.7 * b.diagonal())));
   }
 
   // The first visible surface under the pixel: its model, face and the point hit.
@@ -424,6 +417,16 @@ void Viewport::setStandardView(StandardView view) {
 
 Vec3 Viewport::viewDirection() const { return d->camera.forward(); }
 
+void Viewport::rotateView(double degreesRight, double degreesUp) {
+  d->camera = orbit(d->camera, degreesRight / 0.4, degreesUp / 0.4);  // orbit() turns 0.4° per pixel
+  d->applyCamera();
+}
+
+void Viewport::zoomView(double factor) {
+  d->camera = dolly(d->camera, factor);
+  d->applyCamera();
+}
+
 void Viewport::fitToView() {
   d->camera = fitBox(d->camera, d->sceneBounds(), d->aspect());
   d->applyCamera();
@@ -451,6 +454,8 @@ void Viewport::setTool(Tool tool) {
 }
 void Viewport::setSelectionTarget(ModelId surface) { d->selectionTarget = surface; }
 void Viewport::setBrushRadius(int pixels) { d->brushRadius = std::max(1, pixels); }
+
+QWindow* Viewport::renderWindow() const { return d->window; }
 
 bool Viewport::isBusy() const {
   for (const auto& [id, v] : d->views)

@@ -10,6 +10,7 @@
 #include "viewport/ViewOptions.h"
 
 #include <QImage>
+#include <QWindow>
 #include <QWidget>
 
 #include <memory>
@@ -42,6 +43,10 @@ public:
 
   void setStandardView(StandardView view);
   void fitToView();
+  // Turns the camera about the view centre, as a mouse drag would.
+  void rotateView(double degreesRight, double degreesUp);
+  // Moves the camera towards the view centre (factor < 1) or away from it.
+  void zoomView(double factor);
   // Where the camera looks (unit vector), for a cross-section facing the viewer.
   Vec3 viewDirection() const;
 
@@ -55,6 +60,8 @@ public:
   void setSelectionTarget(ModelId surface);
   void setBrushRadius(int pixels);
 
+  // The Qt3D window inside the container, which gets the mouse events.
+  QWindow* renderWindow() const;
   // True while geometry is still being built in the background.
   bool isBusy() const;
   // The next rendered frame (render capture), null when none came within the timeout.

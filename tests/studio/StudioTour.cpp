@@ -1,0 +1,218 @@
+// Not a test: drives bimesh-studio through a few typical states and takes a screenshot of each
+// (import -window root), for docs/screenshots. Run it under Xvfb:
+//   xvfb-run -a -s '-screen 0 1280x800x24' bimesh_studio_tour OUTDIR EXAMPLE.off [TETS.ele]
+#include "Studio.h"
+#include "panel/StagePanel.h"
+#include "quality/QualityDock.h"
+#include "selection/SelectionController.h"
+#include "ui/CrossSectionDock.h"
+#include "ui/MainWindow.h"
+#include "ui/ModelsDock.h"
+#include "ui/PluginsDialog.h"
+#include "viewport/Viewport.h"
+
+#include <QApplication>
+#include <QDockWidget>
+#include <QElapsedTimer>
+#include <QTimer>
+#include <QProcess>
+#include <QSettings>
+#include <QStandardPaths>
+#include <QTest>
+#include <QToolButton>
+#include <QUndoStack>
+
+#include <cstdio>
+
+using namespace bimesh;
+using namespace bimesh::studio;
+
+namespace {
+
+QString outDir;
+
+void settle(MainWindow& w, int ms = 600) {
+  QTest::qWaitFor([&] { return !w.viewport()->isBusy(); }, 120000);
+  QTest::qWait(ms);
+  w.viewport()->grabFrame(5000);  // render at least one frame with everything in place
+  QTest::qWait(200);
+}
+
+void shot(const char* name) {
+  const QString file = outDir + QLatin1Char('/') + QLatin1String(name);
+  QProcess::execute(QStringLiteral("import"), {QStringLiteral("-window"), QStringLiteral("root"), file});
+  std::printf("wrote %s\n", qPrintable(file));
+}
+
+void raise(MainWindow& w, const char* dock) {
+  if (auto* d = w.findChild<QDockWidget*>(QLatin1String(dock))) {
+    d->show();
+    d->raise();
+  }
+}
+
+ModelId open(Studio& studio, MainWindow& w, const QString& path) {
+  ModelId id = 0;
+  auto c = QObject::connect(&studio, &Studio::fileOpened, [&](ModelId m) { id = m; });
+  w.openPaths({path});
+  QTest::qWaitFor([&] { return id != 0; }, 120000);
+  QObject::disconnect(c);
+  return id;
+}
+
+// The longest the GUI thread was blocked while `work` runs and the viewport settles.
+struct Stall {
+  QElapsedTimer clock;
+  qint64 last = 0, worst = 0;
+  QTimer timer;
+  Stall() {
+    clock.start();
+    timer.setInterval(10);
+    QObject::connect(&timer, &QTimer::timeout, [this] {
+      const qint64 now = clock.elapsed();
+      worst = std::max(worst, now - last);
+      last = now;
+    });
+    timer.start();
+  }
+};
+
+// --probe FILE...: opens each (large) file and reports load/display times and GUI stalls, then
+// cuts tet meshes at several depths and turns quality colours on.
+int probe(MainWindow& w, Studio& studio, const QStringList& files) {
+  for (const QString& f : files) {
+    Stall stall;
+    QElapsedTimer t;
+    t.start();
+    const ModelId id = open(studio, w, f);
+    const qint64 loaded = t.elapsed();
+    QTest::qWaitFor([&] { return !w.viewport()->isBusy(); }, 600000);
+    std::printf("%s: read in %lld ms, drawn after %lld ms, longest GUI stall %lld ms\n", qPrintable(f), loaded,
+                t.elapsed(), stall.worst);
+    if (studio.document().model(id)->data.kind() == DataKind::TetMesh) {
+      stall.worst = 0;
+      t.restart();
+      w.crossSectionDock()->setEnabledCut(true);
+      for (double depth : {0.2, 0.4, 0.5, 0.6, 0.8}) {
+        w.crossSectionDock()->setDepth(depth);
+        QTest::qWait(30);
+      }
+      QTest::qWaitFor([&] { return !w.viewport()->isBusy(); }, 600000);
+      std::printf("  5 cross-section depths: settled after %lld ms, longest GUI stall %lld ms\n", t.elapsed(), stall.worst);
+      w.crossSectionDock()->setEnabledCut(false);
+    }
+    stall.worst = 0;
+    t.restart();
+    w.viewport()->setQualityColors(true);
+    QTest::qWaitFor([&] { return !w.viewport()->isBusy(); }, 600000);
+    std::printf("  quality colours: after %lld ms, longest GUI stall %lld ms\n", t.elapsed(), stall.worst);
+    w.viewport()->setQualityColors(false);
+    studio.document().removeModels({id});
+    studio.document().undoStack()->clear();
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (!qEnvironmentVariableIsSet("QT3D_RENDERER")) qputenv("QT3D_RENDERER", "opengl");
+  QApplication app(argc, argv);
+  QApplication::setOrganizationName(QStringLiteral("bimesh-tour"));
+  QStandardPaths::setTestModeEnabled(true);
+  QSettings().clear();
+  if (argc < 3) {
+    std::fprintf(stderr, "usage: %s OUTDIR EXAMPLE.off [TETS]\n", argv[0]);
+    return 2;
+  }
+  outDir = QString::fromLocal8Bit(argv[1]);
+  Studio studio;
+  MainWindow w(studio);
+  w.setGeometry(0, 0, 1280, 800);
+  w.show();
+  QTest::qWaitForWindowExposed(&w);
+  if (outDir == QLatin1String("--probe")) {
+    QStringList files;
+    for (int i = 2; i < argc; ++i) files << QString::fromLocal8Bit(argv[i]);
+    const int rc = probe(w, studio, files);
+    studio.document().undoStack()->setClean();
+    w.close();
+    return rc;
+  }
+  Document& doc = studio.document();
+
+  // 1. The example surface with its angle histogram.
+  const ModelId surface = open(studio, w, QString::fromLocal8Bit(argv[2]));
+  raise(w, "qualityDock");
+  QTest::qWaitFor([&] { return !w.qualityDock()->bars().empty(); }, 60000);
+  settle(w);
+  shot("01-surface-and-angle-histogram.png");
+
+  // 2. Quality colours and the triangles under 5 degrees highlighted.
+  w.viewport()->setQualityColors(true);
+  w.findChild<QWidget*>(QStringLiteral("qualityLegend"))->show();
+  w.qualityDock()->clickBar(0);
+  settle(w);
+  shot("02-quality-colours-and-highlight.png");
+  w.viewport()->clearHighlight();
+  w.viewport()->setQualityColors(false);
+  w.findChild<QWidget*>(QStringLiteral("qualityLegend"))->hide();
+
+  // 3. The generated panel of a stage with many parameters, advanced ones shown.
+  const QString stage = studio.registry().find("surface.remesh") ? QStringLiteral("surface.remesh") : QStringLiteral("mesh.convert");
+  w.showStage(stage);
+  if (auto* t = w.stagePanel()->findChild<QToolButton*>(QStringLiteral("advancedToggle"))) t->setChecked(true);
+  settle(w, 300);
+  shot("03-generated-stage-panel.png");
+
+  // 4. A face selection made with the rectangle tool's code path, shown in red.
+  {
+    auto mesh = doc.model(surface)->data.get<SurfaceMesh>();
+    std::vector<std::int32_t> faces;
+    for (auto f : mesh->faces()) {
+      Vec3 c = Vec3::Zero();
+      for (auto v : mesh->fv_range(f)) c += mesh->position(v);
+      if (c.z() / 3 > 40) faces.push_back(f.idx());
+    }
+    w.selection()->apply(surface, faces, SelectMode::Replace);
+    w.selection()->grow(surface);
+    w.viewport()->setDisplayMode(DisplayMode::FacesAndEdges);
+    settle(w);
+    shot("04-face-selection.png");
+    w.viewport()->setDisplayMode(DisplayMode::Faces);
+  }
+
+  // 5. A tet mesh cut into solid cells, coloured by minimum dihedral angle, with its histogram.
+  if (argc > 3) {
+    doc.setVisible(surface, false);
+    const ModelId tets = open(studio, w, QString::fromLocal8Bit(argv[3]));
+    w.modelsDock()->setCurrentModel(tets);
+    raise(w, "crossSectionDock");
+    w.viewport()->setStandardView(Viewport::StandardView::PlusX);
+    w.viewport()->rotateView(30, 20);
+    w.viewport()->zoomView(0.6);
+    w.crossSectionDock()->setOrientation(0);
+    w.crossSectionDock()->setDepth(0.5);
+    w.crossSectionDock()->setEnabledCut(true);
+    w.viewport()->setDisplayMode(DisplayMode::FacesAndEdges);
+    settle(w);
+    shot("05-tet-mesh-cut-into-cells.png");
+    w.viewport()->setQualityColors(true);
+    w.findChild<QWidget*>(QStringLiteral("qualityLegend"))->show();
+    raise(w, "qualityDock");
+    QTest::qWaitFor([&] { return !w.qualityDock()->bars().empty(); }, 120000);
+    settle(w);
+    shot("06-tet-quality-and-dihedral-histogram.png");
+  }
+
+  // 7. The plugins dialog.
+  PluginsDialog dialog(studio.plugins().plugins(), PluginManager::defaultSearchPath(), &w);
+  dialog.show();
+  QTest::qWait(500);
+  shot("07-plugins.png");
+  dialog.close();
+
+  doc.undoStack()->setClean();
+  w.close();
+  return 0;
+}
