@@ -78,6 +78,29 @@ void printHistogram(const char* title, const MetricValue* value) {
   }
 }
 
+// The few numbers that say how a step went: sizes and extreme angles.
+void printHeadline(const Metrics& m, double seconds) {
+  std::string line;
+  auto add = [&](const char* label, const char* key, bool integer) {
+    if (!m.find(key)) return;
+    char buf[96];
+    if (integer) std::snprintf(buf, sizeof buf, "%s %lld", label, static_cast<long long>(m.number(key)));
+    else std::snprintf(buf, sizeof buf, "%s %.2f°", label, m.number(key));
+    line += (line.empty() ? "" : ", ") + std::string(buf);
+  };
+  add("tets", "after.tets.count", true);
+  add("min dihedral", "after.tets.min_dihedral", false);
+  add("max dihedral", "after.tets.max_dihedral", false);
+  add("tets", "tets.count", true);
+  add("min dihedral", "tets.min_dihedral", false);
+  add("max dihedral", "tets.max_dihedral", false);
+  add("triangles", "surface.triangles", true);
+  add("min angle", "surface.min_angle", false);
+  add("max angle", "surface.max_angle", false);
+  std::printf("    %s (%.1f s)\n", line.c_str(), seconds);
+  std::fflush(stdout);
+}
+
 void printLog(const std::vector<LogEntry>& log) {
   for (const LogEntry& e : log) std::cerr << (e.level == LogEntry::Level::Warning ? "warning: " : "") << e.text << "\n";
 }
@@ -401,12 +424,13 @@ int CliHost::pipeline(const std::string& path, const std::string& reportPath, bo
   std::unique_ptr<TerminalProgress> bar;
   observer.stepStarted = [&](std::size_t i, std::size_t n, const std::string& what) {
     if (bar) bar->finish();
-    if (!quiet) std::cerr << "[" << i + 1 << "/" << n << "] " << what << "\n";
+    if (!quiet) std::cout << "[" << i + 1 << "/" << n << "] " << what << std::endl;
   };
   observer.stepFinished = [&](const PipelineStepResult& s) {
     if (bar) bar->finish();
     for (const std::string& w : s.warnings) std::cerr << "warning: " << w << "\n";
     printLog(s.result.output.log);
+    if (!quiet && s.kind == PipelineStep::Kind::Run && s.result.ok()) printHeadline(s.result.output.metrics, s.seconds);
   };
   bar = std::make_unique<TerminalProgress>(sink_, !quiet);
   PipelineResult result = runPipeline(p, registry_, base, sink_, observer);

@@ -256,7 +256,7 @@ TetGenerateResult generateTets(const SurfaceMesh& input, const TetGenerateOption
   if (depth <= 0) {
     // The finest cell near the surface's typical edge length.
     const double edge = std::max(meanEdge(surface), 1e-12 * extent);
-    depth = std::clamp(int(std::ceil(std::log2(rootSize / edge))), 5, 8);
+    depth = std::clamp(int(std::lround(std::log2(rootSize / edge))), 5, 8);
   }
   if (!outside) rootSize = extent * (1.0 + 6.0 / double(1 << depth));  // three finest cells of margin
   const Vec3 origin = centre - Vec3::Constant(0.5 * rootSize);

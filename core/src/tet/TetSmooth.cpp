@@ -757,14 +757,26 @@ TetSmoothResult smoothTets(const TetMesh& input, const TetSmoothOptions& o, cons
     for (int pass = 0; pass < o.improvePasses; ++pass) {
       progress.throwIfCancelled();
       progress.report(0.8 + 0.15 * pass / o.improvePasses, "improving the worst tets");
+      // The tets below the targets (scored in parallel), worked on one by one.
+      std::vector<char> bad(work.tets.size(), 0);
+      tbb::parallel_for(std::size_t(0), work.tets.size(), [&](std::size_t t) {
+        bad[t] = work.alive[t] && score.tet(work, work.tets[t]) < 1.0;
+      });
       std::size_t changed = 0;
-      const std::size_t count = work.tets.size();
-      for (std::size_t t = 0; t < count; ++t)
-        if (work.alive[t] && improver.work(std::int32_t(t))) ++changed;
-      // An ODT sweep settles the changed regions (it never makes the worst angles worse).
-      for (const auto& cls : colourClasses(work, boundary))
-        tbb::parallel_for(std::size_t(0), cls.size(), [&](std::size_t k) { smoother.relax(cls[k]); });
+      std::vector<std::int32_t> touched;
+      for (std::size_t t = 0; t < bad.size(); ++t) {
+        if (!bad[t] || !work.alive[t]) continue;
+        const Tet before = work.tets[t];
+        if (improver.work(std::int32_t(t))) {
+          ++changed;
+          touched.insert(touched.end(), before.begin(), before.end());
+        }
+      }
       if (changed == 0) break;
+      // ODT settles the regions that changed (it never makes the worst angles worse).
+      std::sort(touched.begin(), touched.end());
+      touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
+      for (std::int32_t v : touched) smoother.relax(v);
     }
     result.metrics.set("improve.flips23", improver.flips);
     result.metrics.set("improve.edge_removals", improver.removals);
