@@ -167,6 +167,9 @@ TEST(BadFileDetails, WrongCountsAndWrongFormats) {
   EXPECT_NE(errorReading(dir / "f.node").find("no .ele or .face"), std::string::npos);
   test::writeText(dir / "g.msh", "$MeshFormat\n4.0 0 8\n$EndMeshFormat\n");
   EXPECT_NE(errorReading(dir / "g.msh").find("4 is not supported"), std::string::npos);
-  test::writeText(dir / "h.vtk", "# vtk DataFile Version 3.0\nx\nASCII\nDATASET STRUCTURED_POINTS\n");
+  test::writeText(dir / "h.vtk", "# vtk DataFile Version 3.0\nx\nASCII\nDATASET RECTILINEAR_GRID\n");
   EXPECT_NE(errorReading(dir / "h.vtk").find("holds no surface"), std::string::npos);
+  // Legacy STRUCTURED_POINTS is an image: a header without dimensions is a bad image, said as such.
+  test::writeText(dir / "i.vtk", "# vtk DataFile Version 3.0\nx\nASCII\nDATASET STRUCTURED_POINTS\n");
+  EXPECT_NE(errorReading(dir / "i.vtk").find("STRUCTURED_POINTS"), std::string::npos);
 }
