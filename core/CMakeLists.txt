@@ -53,6 +53,8 @@ add_library(bimesh_core SHARED
   src/io/MoleculeCommon.cpp
   src/io/FormatPdb.cpp
   src/io/FormatMmcif.cpp
+  src/io/IntegerRanges.cpp
+  src/image/Isosurface.cpp
   src/molecule/AtomRadii.cpp
   src/util/Text.cpp
 )

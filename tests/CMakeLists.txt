@@ -44,7 +44,7 @@ add_dependencies(bimesh_host_tests bimesh_cli bimesh_test_slow bimesh_test_wrong
 
 # Images and molecules: readers, iso-surfaces, molecular surfaces, and their stages on the command line.
 add_executable(bimesh_image_molecule_tests
-  image/MrcTest.cpp image/ImageFormatsTest.cpp
+  image/MrcTest.cpp image/ImageFormatsTest.cpp image/IsosurfaceTest.cpp
   molecule/MoleculeIoTest.cpp)
 target_link_libraries(bimesh_image_molecule_tests PRIVATE bimesh_test_support GTest::gtest_main ZLIB::ZLIB bimesh_warnings)
 
