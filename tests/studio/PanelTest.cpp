@@ -5,6 +5,7 @@
 
 #include "panel/ParamEditors.h"
 #include "panel/StagePanel.h"
+#include "selection/SelectionController.h"
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -149,6 +150,29 @@ private slots:
     QVERIFY(!l.relative);
     size->setValue(std::string("3%"));
     QCOMPARE(std::get<std::string>(size->value()), std::string("3%"));
+  }
+
+  void selectionInputFollowsTheSurface() {
+    const auto dir = support::scratch("panel_selection");
+    Studio studio(Studio::Plugins::None);
+    studio.registry().add(std::make_shared<support::KeepFacesStage>());
+    StagePanel panel(studio);
+    panel.setStage(QStringLiteral("test.keep_faces"));
+    const ModelId a = support::openAndWait(studio, support::writeSphere(dir, "a.off"));
+    const ModelId b = support::openAndWait(studio, support::writeSphere(dir, "b.off"));
+    SelectionController selection(studio.document());
+    selection.apply(a, {1, 2, 3}, SelectMode::Replace);
+    const ModelId sel = selection.selectionModelOf(a);
+    QComboBox* surface = panel.inputSelector(QStringLiteral("surface"));
+    QComboBox* faces = panel.inputSelector(QStringLiteral("selection"));
+    panel.setInput(QStringLiteral("surface"), a);
+    QCOMPARE(faces->currentData().toULongLong(), sel);
+    surface->setCurrentIndex(surface->findData(QVariant::fromValue<qulonglong>(b)));
+    QCOMPARE(faces->currentData().toULongLong(), qulonglong(0));  // b has no selection: none
+    panel.setInput(QStringLiteral("surface"), a);
+    QCOMPARE(faces->currentData().toULongLong(), sel);
+    const StageRequest r = panel.request();
+    QCOMPARE(r.inputs.size(), std::size_t(2));
   }
 
   void missingInputIsReportedNotRun() {

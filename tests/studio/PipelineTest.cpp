@@ -5,6 +5,7 @@
 #include <QUndoStack>
 
 #include "document/Transform.h"
+#include "selection/SelectionController.h"
 #include "session/PipelineExport.h"
 #include "support/TestMeshes.h"
 #include "support/ToyStages.h"
@@ -107,24 +108,57 @@ private slots:
     expectSameFiles(dir / "gui.off", dir / "replayed.off");
   }
 
-  void selectionsCannotBeExportedYet() {
+  void selectionsBecomeTheFacesParameter() {
     const auto dir = support::scratch("pipeline_selection");
     Studio studio(Studio::Plugins::None);
+    studio.registry().add(std::make_shared<support::KeepFacesStage>());
     Document& doc = studio.document();
     const ModelId src = support::openAndWait(studio, support::writeSphere(dir));
-    auto sel = std::make_shared<FaceSelection>();
-    sel->faces = {0, 1};
-    Model m;
-    m.name = QStringLiteral("picked");
-    m.data = Data(std::shared_ptr<const FaceSelection>(sel));
-    m.source = src;
-    m.node = doc.provenance().addEdit(QStringLiteral("Face selection"), m.data, m.name);
-    const ModelId id = doc.addModel(m, QStringLiteral("Select"));
+    SelectionController selection(doc);
+    selection.apply(src, {0, 1, 2, 3, 10, 11, 12, 40}, SelectMode::Replace);
+    const ModelId sel = selection.selectionModelOf(src);
+    QVERIFY(sel);
+    auto r = support::runAndWait(studio, {"test.keep_faces", {{"surface", src}, {"selection", sel}}, {{"faces", std::string("100-102")}}, false});
+    QVERIFY2(r.committed, qPrintable(QString::fromStdString(r.result.error)));
+    ModelId out = 0;
+    for (ModelId c : doc.children(src))
+      if (doc.model(c)->data.kind() == DataKind::Surface) out = c;
+    QCOMPARE(doc.model(out)->data.get<SurfaceMesh>()->n_faces(), std::size_t(11));
+
+    const QString steps = QString::fromStdString((dir / "steps.json").string());
+    PipelineOptions options;
+    options.registry = &studio.registry();
+    const PipelinePlan plan = planPipeline(doc, {{out, QStringLiteral("replayed.off")}}, steps, options);
+    writePipeline(plan, steps);
+    const std::string json = bimesh::test::readText(steps.toStdString());
+    QVERIFY2(json.find("\"100-102 0-3 10-12 40\"") != std::string::npos, json.c_str());
+    writeFile(dir / "gui.off", doc.model(out)->data);
+    const PipelineResult result = replay(studio, steps);
+    QVERIFY2(result.ok(), result.error.c_str());
+    expectSameFiles(dir / "gui.off", dir / "replayed.off");
+    // Sorted, duplicates dropped, runs as ranges.
+    QCOMPARE(faceListText({5, 3, 4, 9, 9, 1}), std::string("1 3-5 9"));
+  }
+
+  void selectionsWithoutAFacesParameterAreRefused() {
+    const auto dir = support::scratch("pipeline_selection_refused");
+    Studio studio(Studio::Plugins::None);
+    auto stage = std::make_shared<support::KeepFacesStage>();
+    studio.registry().add(stage);
+    Document& doc = studio.document();
+    const ModelId src = support::openAndWait(studio, support::writeSphere(dir));
+    SelectionController selection(doc);
+    selection.apply(src, {0, 1}, SelectMode::Replace);
+    auto r = support::runAndWait(studio, {"test.keep_faces", {{"surface", src}, {"selection", selection.selectionModelOf(src)}}, {}, false});
+    QVERIFY(r.committed);
+    ModelId out = 0;
+    for (ModelId c : doc.children(src))
+      if (doc.model(c)->data.kind() == DataKind::Surface) out = c;
     try {
-      planPipeline(doc, {{id, QStringLiteral("x.off")}}, QString::fromStdString((dir / "s.json").string()));
-      QFAIL("a selection was exported");
+      planPipeline(doc, {{out, QStringLiteral("x.off")}}, QString::fromStdString((dir / "s.json").string()));  // no registry
+      QFAIL("a selection was exported without a faces parameter");
     } catch (const Error& e) {
-      QVERIFY2(QString::fromUtf8(e.what()).contains(QStringLiteral("selection")), e.what());
+      QVERIFY2(QString::fromUtf8(e.what()).contains(QStringLiteral("faces")), e.what());
     }
   }
 };

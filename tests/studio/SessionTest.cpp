@@ -22,6 +22,7 @@ private slots:
     {
       Studio studio(Studio::Plugins::None);
       studio.registry().add(std::make_shared<bimesh::test::ScaleStage>());
+      studio.registry().add(std::make_shared<support::KeepFacesStage>());
       Document& doc = studio.document();
       const ModelId a = support::openAndWait(studio, support::writeSphere(dir));
       auto r = support::runAndWait(studio, {"toy.scale", {{"surface", a}}, {{"factor", 1.25}, {"offset", std::string("10%")}}, false});
@@ -38,13 +39,17 @@ private slots:
       s.data = Data(std::shared_ptr<const FaceSelection>(sel));
       s.source = b;
       s.node = doc.provenance().addEdit(QStringLiteral("Face selection"), s.data, s.name);
-      doc.addModel(s, QStringLiteral("Select"));
+      const ModelId selId = doc.addModel(s, QStringLiteral("Select"));
+      // A run that takes the selection: the session must give it back before replaying.
+      auto keep = support::runAndWait(studio, {"test.keep_faces", {{"surface", b}, {"selection", selId}}, {}, false});
+      QVERIFY2(keep.committed, qPrintable(QString::fromStdString(keep.result.error)));
       saveSession(doc, file);
       before = doc.models();
       QVERIFY(isSessionFile(file));
     }
     Studio studio(Studio::Plugins::None);
     studio.registry().add(std::make_shared<bimesh::test::ScaleStage>());
+    studio.registry().add(std::make_shared<support::KeepFacesStage>());
     Document& doc = studio.document();
     support::openAndWait(studio, support::writeSphere(dir, "other.off"));  // replaced by the session
     SessionJob job(readSession(file), studio.registry(), file);

@@ -6,6 +6,8 @@
 
 #include <QSignalSpy>
 
+#include <sstream>
+
 namespace bimesh::studio::support {
 
 std::map<std::string, TestFactory>& testRegistry() {
@@ -134,6 +136,38 @@ StageOutput EchoParamsStage::run(const StageInputs& inputs, const ParamSet& p, P
   out.metrics.set("got.mode", p.getString("mode"));
   out.metrics.set("got.label", p.getString("label"));
   out.metrics.set("got.expert", p.getReal("expert"));
+  return out;
+}
+
+KeepFacesStage::KeepFacesStage() {
+  info_.id = "test.keep_faces";
+  info_.version = "1.0.0";
+  info_.title = "Keep faces";
+  info_.category = "Test";
+  info_.inputs = {{"surface", kinds(DataKind::Surface), "Surface", "", false},
+                  {"selection", kinds(DataKind::Selection), "Face selection", "", true}};
+  info_.outputs = {{"surface", kinds(DataKind::Surface), "Surface", "", false}};
+  info_.params = {ParamSpec::string("faces", "Face ids", "").asAdvanced()};
+}
+
+StageOutput KeepFacesStage::run(const StageInputs& inputs, const ParamSet& params, Progress&) const {
+  auto mesh = inputs.require<SurfaceMesh>("surface");
+  std::vector<char> keep(mesh->n_faces(), 0);
+  if (auto sel = inputs.optional<FaceSelection>("selection"))
+    for (std::int32_t f : sel->faces) keep.at(std::size_t(f)) = 1;
+  std::istringstream text(params.getString("faces"));
+  for (std::string item; text >> item;) {
+    const auto dash = item.find('-');
+    const int a = std::stoi(item.substr(0, dash)), b = dash == std::string::npos ? a : std::stoi(item.substr(dash + 1));
+    for (int f = a; f <= b; ++f) keep.at(std::size_t(f)) = 1;
+  }
+  TriangleArrays all = toArrays(*mesh, false), kept;
+  kept.points = all.points;
+  for (std::size_t f = 0; f < all.triangles.size(); ++f)
+    if (keep[f]) kept.triangles.push_back(all.triangles[f]);
+  if (kept.triangles.empty()) throw InputError("no faces to keep");
+  StageOutput out;
+  out.add("surface", Data(std::shared_ptr<const SurfaceMesh>(std::make_shared<SurfaceMesh>(buildSurfaceMesh(kept)))));
   return out;
 }
 

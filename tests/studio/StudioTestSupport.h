@@ -81,4 +81,16 @@ private:
   StageInfo info_;
 };
 
+// Keeps the faces given by its optional selection input and its "faces" text parameter ("3 5-9"),
+// like the editing stages do; the output is a new surface of those faces.
+class KeepFacesStage : public Stage {
+public:
+  KeepFacesStage();
+  const StageInfo& info() const override { return info_; }
+  StageOutput run(const StageInputs& inputs, const ParamSet& params, Progress& progress) const override;
+
+private:
+  StageInfo info_;
+};
+
 }  // namespace bimesh::studio::support

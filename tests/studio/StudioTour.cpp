@@ -16,6 +16,8 @@
 #include <QElapsedTimer>
 #include <QTimer>
 #include <QProcess>
+#include <QProgressBar>
+#include <QPushButton>
 #include <QSettings>
 #include <QStandardPaths>
 #include <QTest>
@@ -165,6 +167,26 @@ int main(int argc, char** argv) {
   settle(w, 300);
   shot("03-generated-stage-panel.png");
 
+  // 3b. Run it from the panel: progress in the panel and in the status bar, with Cancel.
+  if (stage == QLatin1String("surface.remesh")) {
+    bool finished = false;
+    auto c = QObject::connect(&studio.runner(), &StageRunner::jobFinished, [&] { finished = true; });
+    w.stagePanel()->runButton()->click();
+    QTest::qWaitFor([&] { return finished || w.stagePanel()->findChild<QProgressBar*>()->value() > 150; }, 60000);
+    shot("03b-stage-running.png");
+    QTest::qWaitFor([&] { return finished; }, 600000);
+    QObject::disconnect(c);
+    raise(w, "qualityDock");
+    QTest::qWaitFor([&] { return !w.qualityDock()->bars().empty(); }, 60000);
+    settle(w);
+    shot("03c-remeshed-result.png");
+    // Back to the input for the next pictures.
+    const ModelId result = doc.models().back().id;
+    doc.setVisible(result, false);
+    doc.setVisible(surface, true);
+    w.modelsDock()->setCurrentModel(surface);
+  }
+
   // 4. A face selection made with the rectangle tool's code path, shown in red.
   {
     auto mesh = doc.model(surface)->data.get<SurfaceMesh>();
@@ -180,6 +202,19 @@ int main(int argc, char** argv) {
     settle(w);
     shot("04-face-selection.png");
     w.viewport()->setDisplayMode(DisplayMode::Faces);
+    // An editing stage takes the selection as its input.
+    if (studio.registry().find("surface.delete_faces")) {
+      w.modelsDock()->setCurrentModel(surface);
+      w.showStage(QStringLiteral("surface.delete_faces"));
+      bool finished = false;
+      auto c = QObject::connect(&studio.runner(), &StageRunner::jobFinished, [&] { finished = true; });
+      w.stagePanel()->runButton()->click();
+      QTest::qWaitFor([&] { return finished; }, 120000);
+      QObject::disconnect(c);
+      settle(w);
+      shot("04b-selected-faces-deleted.png");
+      doc.setVisible(doc.models().back().id, false);
+    }
   }
 
   // 5. A tet mesh cut into solid cells, coloured by minimum dihedral angle, with its histogram.

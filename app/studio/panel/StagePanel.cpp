@@ -135,6 +135,7 @@ void StagePanel::rebuild() {
       inputs_.insert(QString::fromStdString(port.role), combo);
       inputsLayout_->addRow(stageText(info, port.label.empty() ? port.role : port.label) + QLatin1Char(':'), combo);
       connect(combo, &QComboBox::currentIndexChanged, this, &StagePanel::updateDiagonal);
+      if (&port == &info.inputs.front()) connect(combo, &QComboBox::currentIndexChanged, this, &StagePanel::refreshInputs);
     }
     col->addWidget(box);
   }
@@ -220,17 +221,20 @@ void StagePanel::refreshInputs() {
         if (const Model* parent = doc.model(m.source)) label = tr("%1 (on %2)").arg(m.name, parent->name);
       combo->addItem(label, QVariant::fromValue<qulonglong>(m.id));
     }
-    // Keep the choice; otherwise take the current model, a selection on the first input, or
-    // the first that fits.
+    // A selection input follows the first input: its selection, or none. Other inputs keep
+    // the user's choice, or take the current model, or the first that fits.
     int pick = combo->findData(QVariant::fromValue<qulonglong>(previous));
-    if (pick < 0 || previous == 0) {
+    if (accepts(port.kinds, DataKind::Selection) && !info.inputs.empty() && info.inputs.front().role != port.role) {
+      const ModelId first = inputs_.value(QString::fromStdString(info.inputs.front().role))->currentData().toULongLong();
+      const Model* chosen = doc.model(previous);
+      if (!chosen || chosen->source != first) {
+        pick = port.optional ? 0 : -1;
+        for (ModelId c : doc.children(first))
+          if (doc.model(c)->data.kind() == DataKind::Selection) pick = combo->findData(QVariant::fromValue<qulonglong>(c));
+      }
+    } else if (pick < 0 || previous == 0) {
       const int cur = combo->findData(QVariant::fromValue<qulonglong>(current_));
       if (cur >= 0) pick = cur;
-    }
-    if ((pick < 0 || previous == 0) && accepts(port.kinds, DataKind::Selection) && !info.inputs.empty()) {
-      const ModelId first = inputs_.value(QString::fromStdString(info.inputs.front().role))->currentData().toULongLong();
-      for (ModelId c : doc.children(first))
-        if (doc.model(c)->data.kind() == DataKind::Selection) pick = combo->findData(QVariant::fromValue<qulonglong>(c));
     }
     if (pick < 0 && combo->count() > 0) pick = 0;
     combo->setCurrentIndex(pick);

@@ -3,11 +3,13 @@
 // data again, bit for bit. It loads the files the models started from, runs the recorded stage
 // runs with the exact parameter values given, and saves the results. Data made by GUI edits
 // (a transform) cannot be recomputed by a stage, so it is written next to the pipeline and
-// loaded from there.
+// loaded from there. A face selection given to a stage becomes that stage's "faces" text
+// parameter (face ids and ranges), which the editing stages take for exactly this.
 
 #include "document/Model.h"
 
 #include <bimesh/stage/Pipeline.h>
+#include <bimesh/stage/Registry.h>
 
 #include <QString>
 
@@ -28,11 +30,24 @@ struct PipelinePlan {
   Pipeline pipeline;
   // Edited data the pipeline loads, to be written before it.
   std::vector<std::pair<Data, std::filesystem::path>> dataFiles;
+  // With keepSelections: the face selections the runs take, by node (a session stores them).
+  std::map<std::string, std::vector<std::int32_t>> selections;
   QStringList notes;  // what the user should know (edits written as files)
 };
 
+struct PipelineOptions {
+  // To look up which stages take a "faces" parameter; without it, selections cannot be exported.
+  const StageRegistry* registry = nullptr;
+  // Keep selection inputs as named data (listed in PipelinePlan::selections) instead of turning
+  // them into parameters: for sessions, which store them themselves.
+  bool keepSelections = false;
+};
+
 // Throws bimesh::Error naming the model and the reason when its data cannot be recorded.
-PipelinePlan planPipeline(const Document& doc, const std::vector<ExportTarget>& targets, const QString& pipelineFile);
+PipelinePlan planPipeline(const Document& doc, const std::vector<ExportTarget>& targets, const QString& pipelineFile,
+                          const PipelineOptions& options = {});
+// Face ids as the "faces" parameter text: sorted, runs as ranges ("3 4 17-40").
+std::string faceListText(std::vector<std::int32_t> faces);
 // The folder for edited data next to a pipeline or session file: "steps.json" -> "steps.data".
 QString dataFolderFor(const QString& file);
 // Writes the data files, then the pipeline, each atomically.

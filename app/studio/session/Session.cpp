@@ -37,7 +37,9 @@ void saveSession(const Document& doc, const QString& file) {
   std::map<ModelId, int> position;
   for (std::size_t i = 0; i < ordered.size(); ++i) position[ordered[i]->id] = int(i);
 
-  PipelinePlan plan = planPipeline(doc, targets, file);
+  PipelineOptions options;
+  options.keepSelections = true;
+  PipelinePlan plan = planPipeline(doc, targets, file, options);
   json models = json::array();
   json selections = json::object();
   for (const Model* m : ordered) {
@@ -47,6 +49,7 @@ void saveSession(const Document& doc, const QString& file) {
     models.push_back(j);
     if (auto sel = m->data.get<FaceSelection>()) selections[m->node] = sel->faces;
   }
+  for (const auto& [node, faces] : plan.selections) selections[node] = faces;
   const json root{{"bimesh_session", 1},
                   {"pipeline", json::parse(serializePipeline(plan.pipeline))},
                   {"models", models},
@@ -116,6 +119,12 @@ SessionJob::SessionJob(SessionPlan plan, const StageRegistry& registry, QString 
 
 void SessionJob::start(QThreadPool* pool) {
   launch(pool, [plan = plan_, registry = &registry_, out = outcome_](ProgressSink& sink) {
+    // Selections first: recorded runs may take them as inputs.
+    for (const auto& [node, faces] : plan.selections) {
+      auto sel = std::make_shared<FaceSelection>();
+      sel->faces = faces;
+      out->data[node] = Data(std::shared_ptr<const FaceSelection>(sel));
+    }
     const Progress whole(sink);
     const std::size_t n = std::max<std::size_t>(1, plan.pipeline.steps.size());
     for (std::size_t i = 0; i < plan.pipeline.steps.size(); ++i) {
@@ -167,11 +176,6 @@ void SessionJob::start(QThreadPool* pool) {
         out->data[it != s.outputs.end() ? it->second : role] = data;
       }
     }
-    for (const auto& [node, faces] : plan.selections) {
-      auto sel = std::make_shared<FaceSelection>();
-      sel->faces = faces;
-      out->data[node] = Data(std::shared_ptr<const FaceSelection>(sel));
-    }
   });
 }
 
@@ -202,6 +206,15 @@ QStringList SessionJob::apply(Document& doc) const {
         prov.restoreNode(name, n);
       }
     }
+  }
+  for (const auto& [node, faces] : plan_.selections) {
+    auto it = outcome_->data.find(node);
+    if (it == outcome_->data.end()) continue;
+    DataNode n;
+    n.kind = DataNode::Kind::Edit;
+    n.description = tr("Face selection");
+    n.data = WeakData(it->second);
+    prov.restoreNode(node, n);
   }
   std::vector<ModelId> ids(plan_.models.size(), 0);
   for (std::size_t i = 0; i < plan_.models.size(); ++i) {

@@ -607,7 +607,9 @@ void MainWindow::exportPipeline() {
   base.replace(QRegularExpression(QStringLiteral("[^A-Za-z0-9._-]+")), QStringLiteral("_"));
   PipelinePlan plan;
   try {
-    plan = planPipeline(studio_.document(), {{m->id, base + QStringLiteral("_replayed") + ext}}, file);
+    PipelineOptions options;
+    options.registry = &studio_.registry();
+    plan = planPipeline(studio_.document(), {{m->id, base + QStringLiteral("_replayed") + ext}}, file, options);
   } catch (const std::exception& e) {
     QMessageBox::warning(this, tr("Cannot export the pipeline"), QString::fromUtf8(e.what()));
     studio_.log().error(tr("Export pipeline: %1").arg(QString::fromUtf8(e.what())));

@@ -13,7 +13,8 @@ namespace bimesh::studio {
 class PluginListModel : public QAbstractTableModel {
   Q_OBJECT
 public:
-  enum Column { Status, Id, Name, Version, Api, Stages, File, Error, ColumnCount };
+  // The problem comes early: it is what a user opens this dialog for.
+  enum Column { Status, File, Id, Version, Api, Error, Stages, Name, ColumnCount };
   explicit PluginListModel(std::vector<PluginRecord> records, QObject* parent = nullptr);
 
   int rowCount(const QModelIndex& parent = {}) const override;

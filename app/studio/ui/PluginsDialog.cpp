@@ -43,7 +43,9 @@ PluginsDialog::PluginsDialog(std::vector<PluginRecord> records, const std::vecto
   auto* buttons = new QDialogButtonBox(QDialogButtonBox::Close, this);
   connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
   layout->addWidget(buttons);
-  resize(900, 360);
+  table->setColumnWidth(PluginListModel::Error, 340);
+  table->resizeRowsToContents();
+  resize(1100, 380);
 }
 
 }  // namespace bimesh::studio
