@@ -56,6 +56,9 @@ add_library(bimesh_core SHARED
   src/io/IntegerRanges.cpp
   src/image/Isosurface.cpp
   src/molecule/AtomRadii.cpp
+  src/molecule/SphereUnion.cpp
+  src/molecule/Creases.cpp
+  src/molecule/MolecularSurface.cpp
   src/util/Text.cpp
 )
 add_library(bimesh::core ALIAS bimesh_core)

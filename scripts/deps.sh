@@ -6,10 +6,10 @@ BIMESH_BUILD_PACKAGES=(
   libopenmesh-dev libeigen3-dev libvtk9-dev libtbb-dev nlohmann-json3-dev libcli11-dev zlib1g-dev
   libgtest-dev libgmock-dev libbenchmark-dev libgl-dev
 )
-# Tests: the independent judge's Python packages, meshio/gmsh/tetgen for interoperability, and
-# an X server with Mesa's software OpenGL for the GUI tests.
+# Tests: the independent judge's Python packages, meshio/gmsh/tetgen for interoperability, FreeSASA
+# for molecular surface areas, and an X server with Mesa's software OpenGL for the GUI tests.
 BIMESH_TEST_PACKAGES=(
-  python3 python3-numpy python3-scipy python3-meshio python3-vtk9 gmsh tetgen
+  python3 python3-numpy python3-scipy python3-meshio python3-vtk9 gmsh tetgen freesasa
   xvfb xauth libgl1-mesa-dri libglx-mesa0 imagemagick
 )
 

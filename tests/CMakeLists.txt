@@ -45,8 +45,11 @@ add_dependencies(bimesh_host_tests bimesh_cli bimesh_test_slow bimesh_test_wrong
 # Images and molecules: readers, iso-surfaces, molecular surfaces, and their stages on the command line.
 add_executable(bimesh_image_molecule_tests
   image/MrcTest.cpp image/ImageFormatsTest.cpp image/IsosurfaceTest.cpp
-  molecule/MoleculeIoTest.cpp)
-target_link_libraries(bimesh_image_molecule_tests PRIVATE bimesh_test_support GTest::gtest_main ZLIB::ZLIB bimesh_warnings)
+  molecule/MoleculeIoTest.cpp molecule/MolecularSurfaceTest.cpp molecule/StagesCliTest.cpp)
+target_link_libraries(bimesh_image_molecule_tests PRIVATE bimesh_test_support GTest::gtest_main ZLIB::ZLIB
+  nlohmann_json::nlohmann_json bimesh_warnings)
+target_compile_definitions(bimesh_image_molecule_tests PRIVATE ${_defs})
+add_dependencies(bimesh_image_molecule_tests bimesh_cli bimesh_plugin_image bimesh_plugin_molecule)
 
 include(GoogleTest)
 gtest_discover_tests(bimesh_image_molecule_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

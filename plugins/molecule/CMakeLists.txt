@@ -1,0 +1,1 @@
+bimesh_add_plugin(molecule SOURCES MoleculePlugin.h MoleculePlugin.cpp molecule.json)
