@@ -24,11 +24,12 @@ using namespace bimesh;
 
 namespace {
 
-double peakMegabytes() {
+// A field of /proc/self/status in megabytes (VmHWM: peak resident, VmRSS: resident now).
+double statusMegabytes(const std::string& field) {
   std::ifstream in("/proc/self/status");
   std::string key;
   while (in >> key) {
-    if (key == "VmHWM:") {
+    if (key == field) {
       double kb;
       in >> kb;
       return kb / 1024.0;
@@ -37,6 +38,9 @@ double peakMegabytes() {
   }
   return 0;
 }
+
+// Restarts the peak-resident count at the current size, so a phase's own peak can be read.
+void resetPeakMemory() { std::ofstream("/proc/self/clear_refs") << "5"; }
 
 // A long wiggly tube tiled from `slices` contours of `points` points each: 2 * slices * points triangles.
 TriangleArrays bigTiledTube(int slices, int points) {
@@ -86,7 +90,8 @@ int main(int argc, char** argv) {
   std::printf("tet.generate: inside the remeshed tube\n");
   TetGenerateOptions to;
   to.measure = false;
-  const double before = peakMegabytes();
+  resetPeakMemory();
+  const double before = statusMegabytes("VmRSS:");
   t0 = std::chrono::steady_clock::now();
   const TetGenerateResult tets = generateTets(remeshed.mesh, to, Progress(sink));
   const double tetSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -97,8 +102,9 @@ int main(int argc, char** argv) {
               tets.metrics.number("tets.max_dihedral"));
   std::printf("    lattice + cutting: %.2f million tets per second\n",
               tets.metrics.number("lattice_and_cut_tets_per_second") / 1e6);
-  std::printf("    peak memory: %.0f MB (%.0f bytes per output tet over the start)\n", peakMegabytes(),
-              (peakMegabytes() - before) * 1048576.0 / tetCount);
+  const double peak = statusMegabytes("VmHWM:");
+  std::printf("    peak memory: %.0f MB, %.0f MB above the start (%.0f bytes per output tet)\n", peak, peak - before,
+              (peak - before) * 1048576.0 / tetCount);
 
   std::printf("tet.smooth: ODT sweeps (no improvement pass)\n");
   for (int threads : {1, 0}) {
@@ -107,8 +113,9 @@ int main(int argc, char** argv) {
     TetSmoothOptions so;
     so.iterations = 5;
     const TetSmoothResult r = smoothTets(tets.mesh, so, Progress(sink));
-    std::printf("    %s: %.2f million relocations per second; min dihedral %.2f -> %.2f°\n",
+    std::printf("    %s: %.2f million relocations per second (%.0f tried, setup %.2f s); min dihedral %.2f -> %.2f°\n",
                 threads ? "one thread" : "all threads", r.metrics.number("odt.relocations_per_second") / 1e6,
+                r.metrics.number("odt.relocations_tried"), r.metrics.number("odt.setup_seconds"),
                 r.metrics.number("before.tets.min_dihedral"), r.metrics.number("after.tets.min_dihedral"));
   }
   return 0;

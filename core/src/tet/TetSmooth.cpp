@@ -236,19 +236,64 @@ Boundary findBoundary(const TetMesh& m, double featureAngle) {
 
 // The star of a vertex: its tets' other three vertices, oriented so that (x, a, b, c) is positive.
 struct Star {
-  std::vector<std::array<std::int32_t, 3>> faces;
+  const std::array<std::int32_t, 3>* faces = nullptr;
+  std::size_t size = 0;
+  const std::array<std::int32_t, 3>* begin() const { return faces; }
+  const std::array<std::int32_t, 3>* end() const { return faces + size; }
+  bool empty() const { return size == 0; }
 };
 
-Star starOf(const WorkMesh& w, std::int32_t v) {
-  Star s;
+struct OwnedStar {
+  std::vector<std::array<std::int32_t, 3>> storage;
+  Star view() const { return {storage.data(), storage.size()}; }
+};
+
+OwnedStar starOf(const WorkMesh& w, std::int32_t v) {
+  OwnedStar s;
   for (std::int32_t t : w.around[v]) {
     const Tet& k = w.tets[t];
     int i = 0;
     while (k[i] != v) ++i;
     // The face opposite v in the order that makes (v, a, b, c) positive.
     const auto& f = kTetFaceVertices[i];
-    s.faces.push_back({k[f[0]], k[f[1]], k[f[2]]});
+    s.storage.push_back({k[f[0]], k[f[1]], k[f[2]]});
   }
+  return s;
+}
+
+// All stars at once, for the sweeps (which do not change the topology), with each face's tet and
+// the extreme dihedral cosines of every tet kept up to date as vertices move.
+struct SweepStars {
+  std::vector<std::int32_t> offsets;
+  std::vector<std::array<std::int32_t, 3>> faces;
+  std::vector<std::int32_t> tetOf;
+  std::vector<CosRange> quality;
+  Star star(std::int32_t v) const { return {faces.data() + offsets[v], std::size_t(offsets[v + 1] - offsets[v])}; }
+};
+
+SweepStars sweepStars(const WorkMesh& w) {
+  SweepStars s;
+  s.offsets.assign(w.points.size() + 1, 0);
+  for (std::size_t v = 0; v < w.points.size(); ++v) s.offsets[v + 1] = s.offsets[v] + std::int32_t(w.around[v].size());
+  s.faces.resize(s.offsets.back());
+  s.tetOf.resize(s.offsets.back());
+  tbb::parallel_for(std::size_t(0), w.points.size(), [&](std::size_t v) {
+    std::int32_t k = s.offsets[v];
+    for (std::int32_t t : w.around[v]) {
+      const Tet& tet = w.tets[t];
+      int i = 0;
+      while (tet[i] != std::int32_t(v)) ++i;
+      const auto& f = kTetFaceVertices[i];
+      s.faces[k] = {tet[f[0]], tet[f[1]], tet[f[2]]};
+      s.tetOf[k++] = t;
+    }
+  });
+  s.quality.resize(w.tets.size());
+  tbb::parallel_for(std::size_t(0), w.tets.size(), [&](std::size_t t) {
+    if (!w.alive[t]) return;
+    const Tet& k = w.tets[t];
+    dihedralCosines(w.points[k[0]], w.points[k[1]], w.points[k[2]], w.points[k[3]], s.quality[t]);
+  });
   return s;
 }
 
@@ -257,18 +302,39 @@ struct StarQuality {
   double maxCos = -1, minCos = 1;
 };
 
-StarQuality starQuality(const WorkMesh& w, const Star& s, const Vec3& x) {
-  StarQuality q;
-  CosRange r;
-  for (const auto& f : s.faces) {
+bool starIsValid(const WorkMesh& w, const Star& s, const Vec3& x) {
+  for (const auto& f : s) {
     const Vec3 &a = w.points[f[0]], &b = w.points[f[1]], &c = w.points[f[2]];
     const double vol = signedVolume(x, a, b, c);
     const double len = std::max({(a - x).squaredNorm(), (b - x).squaredNorm(), (c - x).squaredNorm()});
-    if (!(vol > 1e-12 * len * std::sqrt(len))) q.valid = false;
-    dihedralCosines(x, a, b, c, r);
+    if (!(vol > 1e-12 * len * std::sqrt(len))) return false;
   }
-  q.maxCos = r.maxCos;
-  q.minCos = r.minCos;
+  return true;
+}
+
+// The star's quality with the vertex at x; with `perTet`, each tet's cosines as well. With a
+// `limit`, it gives up (valid = false) as soon as one tet falls outside the limit's cosines:
+// the checks of a refused move end early, and validity is tested first as it is cheaper.
+StarQuality starQuality(const WorkMesh& w, const Star& s, const Vec3& x, CosRange* perTet = nullptr,
+                        const StarQuality* limit = nullptr) {
+  StarQuality q;
+  if (!starIsValid(w, s, x)) {
+    q.valid = false;
+    return q;
+  }
+  std::size_t i = 0;
+  for (const auto& f : s) {
+    CosRange r;
+    dihedralCosines(x, w.points[f[0]], w.points[f[1]], w.points[f[2]], r);
+    if (limit && (r.maxCos > limit->maxCos || r.minCos < limit->minCos)) {
+      q.valid = false;
+      return q;
+    }
+    q.maxCos = std::max(q.maxCos, r.maxCos);
+    q.minCos = std::min(q.minCos, r.minCos);
+    if (perTet) perTet[i] = r;
+    ++i;
+  }
   return q;
 }
 
@@ -277,7 +343,7 @@ StarQuality starQuality(const WorkMesh& w, const Star& s, const Vec3& x) {
 double odtEnergy(const WorkMesh& w, const Star& s, const Vec3& x0, const Vec3& x) {
   const Vec3 X = x - x0;
   double e = 0;
-  for (const auto& f : s.faces) {
+  for (const auto& f : s) {
     const Vec3 v[3] = {w.points[f[0]] - x0, w.points[f[1]] - x0, w.points[f[2]] - x0};
     const double vol = signedVolume(X, v[0], v[1], v[2]);
     const double sq = X.squaredNorm() + v[0].squaredNorm() + v[1].squaredNorm() + v[2].squaredNorm();
@@ -362,7 +428,7 @@ public:
         if (!o_.moveInner) return false;
         Vec3 num = Vec3::Zero();
         double vol = 0;
-        for (const auto& f : s.faces) {
+        for (const auto& f : s) {
           const Vec3 &a = w_.points[f[0]], &b = w_.points[f[1]], &c = w_.points[f[2]];
           // Area vector of the opposite face pointing into the tet (towards x0).
           Vec3 area = 0.5 * (b - a).cross(c - a);
@@ -379,7 +445,7 @@ public:
         if (!o_.moveBoundary) return false;
         double size = 1e300;
         Vec3 areaSum = Vec3::Zero();
-        for (const auto& f : s.faces) {
+        for (const auto& f : s) {
           const Vec3 &a = w_.points[f[0]], &b = w_.points[f[1]], &c = w_.points[f[2]];
           Vec3 area = 0.5 * (b - a).cross(c - a);
           if (area.dot(x0 - a) < 0) area = -area;
@@ -421,25 +487,47 @@ public:
   // Moves v towards its ODT target (the whole way, or half, or a quarter) as far as the move is
   // valid and not worse; true if it moved.
   bool relax(std::int32_t v) {
-    const Star s = starOf(w_, v);
+    const OwnedStar owned = starOf(w_, v);
+    const Star s = owned.view();
+    return relax(v, s, starQuality(w_, s, w_.points[v]), nullptr);
+  }
+
+  // The same during the sweeps: the star's current quality comes from the kept per-tet values,
+  // which are updated when the vertex moves.
+  bool relax(std::int32_t v, SweepStars& stars) {
+    const Star s = stars.star(v);
+    StarQuality before;
+    for (std::int32_t k = stars.offsets[v]; k < stars.offsets[v + 1]; ++k) {
+      const CosRange& r = stars.quality[stars.tetOf[k]];
+      before.maxCos = std::max(before.maxCos, r.maxCos);
+      before.minCos = std::min(before.minCos, r.minCos);
+    }
+    thread_local std::vector<CosRange> perTet;
+    perTet.resize(s.size);
+    if (!relax(v, s, before, perTet.data())) return false;
+    for (std::size_t i = 0; i < s.size; ++i) stars.quality[stars.tetOf[stars.offsets[v] + i]] = perTet[i];
+    return true;
+  }
+
+private:
+  bool relax(std::int32_t v, const Star& s, const StarQuality& before, CosRange* perTet) {
     Vec3 x;
-    if (s.faces.empty() || !target(v, s, x) || !x.allFinite()) return false;
+    if (s.empty() || !target(v, s, x) || !x.allFinite()) return false;
     const Vec3 x0 = w_.points[v];
     if ((x - x0).squaredNorm() == 0) return false;
-    const StarQuality before = starQuality(w_, s, x0);
+    StarQuality limit;
+    limit.maxCos = before.maxCos + 1e-12;
+    limit.minCos = before.minCos - 1e-12;
     for (double step : {1.0, 0.5, 0.25}) {
       Vec3 y = x0 + step * (x - x0);
       if (step < 1.0 && b_.kind[v] != VertexKind::Inner) y = projectBack(v, y);
-      const StarQuality after = starQuality(w_, s, y);
-      if (!after.valid) continue;
-      if (o_.keepWorstAngles && (after.maxCos > before.maxCos + 1e-12 || after.minCos < before.minCos - 1e-12)) continue;
+      if (!starQuality(w_, s, y, perTet, o_.keepWorstAngles ? &limit : nullptr).valid) continue;
       w_.points[v] = y;
       return true;
     }
     return false;
   }
 
-private:
   WorkMesh& w_;
   const Boundary& b_;
   const TetSmoothOptions& o_;
@@ -626,16 +714,17 @@ private:
   bool optimiseVertex(std::int32_t v) {
     const VertexKind kind = b_.kind[v];
     if (kind == VertexKind::Corner) return false;
-    const Star s = starOf(w_, v);
+    const OwnedStar owned = starOf(w_, v);
+    const Star s = owned.view();
     auto worstAt = [&](const Vec3& x) {
       double worst = 1e300;
-      for (const auto& f : s.faces) worst = std::min(worst, score_(x, w_.points[f[0]], w_.points[f[1]], w_.points[f[2]]));
+      for (const auto& f : s) worst = std::min(worst, score_(x, w_.points[f[0]], w_.points[f[1]], w_.points[f[2]]));
       return worst;
     };
     const Vec3 x0 = w_.points[v];
     double size = 1e300;
     Vec3 areaSum = Vec3::Zero();
-    for (const auto& f : s.faces) {
+    for (const auto& f : s) {
       for (auto u : f) size = std::min(size, (w_.points[u] - x0).norm());
       Vec3 area = 0.5 * (w_.points[f[1]] - w_.points[f[0]]).cross(w_.points[f[2]] - w_.points[f[0]]);
       if (area.dot(x0 - w_.points[f[0]]) < 0) area = -area;
@@ -726,25 +815,48 @@ TetSmoothResult smoothTets(const TetMesh& input, const TetSmoothOptions& o, cons
   orientPositively(start);
   addQuality(result.metrics, "before", start);
 
-  const auto clock = std::chrono::steady_clock::now();
+  auto clock = std::chrono::steady_clock::now();
   Boundary boundary = findBoundary(start, o.featureAngle);
   WorkMesh work(start);
   Smoother smoother(work, boundary, o, o.maxBoundaryDeviation * start.bounds().diagonal());
   std::size_t relocations = 0, moved = 0;
   const auto classes = colourClasses(work, boundary);
+  SweepStars stars = sweepStars(work);
+  result.metrics.set("odt.setup_seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - clock).count());
+  clock = std::chrono::steady_clock::now();
+  // A vertex whose move was refused gets the same answer again until it or a neighbour moves,
+  // so each sweep tries only the vertices whose star changed in the one before.
+  std::vector<char> active(work.points.size(), 1), activeNext(work.points.size(), 0);
+  std::size_t skipped = 0;
   for (int it = 0; it < o.iterations; ++it) {
     progress.throwIfCancelled();
     progress.report(0.8 * it / std::max(1, o.iterations), "ODT sweeps");
     std::size_t now = 0;
     for (const auto& cls : classes) {
       std::vector<char> did(cls.size(), 0);
-      tbb::parallel_for(std::size_t(0), cls.size(), [&](std::size_t k) { did[k] = smoother.relax(cls[k]); });
-      for (char d : did) now += d;
-      relocations += cls.size();
+      tbb::parallel_for(std::size_t(0), cls.size(), [&](std::size_t k) {
+        if (active[cls[k]]) did[k] = smoother.relax(cls[k], stars);
+      });
+      for (std::size_t k = 0; k < cls.size(); ++k) {
+        const std::int32_t v = cls[k];
+        if (!active[v]) {
+          ++skipped;
+          continue;
+        }
+        ++relocations;
+        if (!did[k]) continue;
+        ++now;
+        activeNext[v] = 1;
+        for (const auto& f : stars.star(v))
+          for (std::int32_t u : f) activeNext[u] = 1;
+      }
     }
     moved += now;
     if (now == 0) break;
+    active.swap(activeNext);
+    std::fill(activeNext.begin(), activeNext.end(), 0);
   }
+  result.metrics.set("odt.relocations_skipped", skipped);
   const double sweepSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - clock).count();
   result.metrics.set("odt.relocations_tried", relocations);
   result.metrics.set("odt.moves", moved);
