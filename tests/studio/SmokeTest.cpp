@@ -48,6 +48,7 @@ struct FrameStats {
   double meshFraction = 0;   // pixels that are not background
   int colours = 0;           // distinct colours among them (shading makes many)
   int reddish = 0;           // strongly red pixels (bad elements under quality colouring)
+  int bluish = 0;            // bluer than red: the inside of the tan example seen through a cut
   bool cornersAreBackground = false;
 };
 
@@ -68,6 +69,7 @@ FrameStats analyze(const QImage& img) {
       ++mesh;
       colours.insert(p & 0xfff0f0f0);
       if (qRed(p) > 150 && qGreen(p) < 90 && qBlue(p) < 90) ++s.reddish;
+      if (qBlue(p) > qRed(p) + 10) ++s.bluish;
     }
   s.meshFraction = double(mesh) / (double(w / 2) * double(h / 2));
   s.colours = colours.size();
@@ -143,8 +145,13 @@ int main(int argc, char** argv) {
   s = analyze(quality);
   check(s.reddish > 500, QStringLiteral("quality colouring shows bad triangles in red (%1 pixels)").arg(s.reddish));
 
-  // A cross-section hides part of the mesh.
+  // A cross-section facing the viewer removes the near half; the inside of the far half must
+  // show through it, tinted (Qt3D culls back faces by default: the cut would look hollow).
+  // Only the result, in a warm colour, so that the cool inside tint can be counted.
   window.viewport()->setQualityColors(false);
+  studio.document().setVisible(studio.document().models().front().id, false);
+  studio.document().setColor(studio.document().models().back().id, QColor(0xd0, 0x90, 0x50));
+  const int bluishBefore = analyze(settledFrame(window)).bluish;
   const double before = s.meshFraction;
   window.crossSectionDock()->setOrientation(3);  // facing the view: the near half goes
   window.crossSectionDock()->setDepth(0.5);
@@ -152,12 +159,18 @@ int main(int argc, char** argv) {
   const QImage cut = settledFrame(window);
   save(cut, "cut.png");
   s = analyze(cut);
-  check(s.cornersAreBackground && s.meshFraction > 0.01 && s.meshFraction < before,
-        QStringLiteral("the cross-section hides part of the mesh (%1% left of %2%)").arg(100 * s.meshFraction, 0, 'f', 1).arg(100 * before, 0, 'f', 1));
+  check(s.cornersAreBackground && s.meshFraction > 0.5 * before,
+        QStringLiteral("the cut surface shows its far half, not a hollow sliver (%1% of the view, %2% before)")
+            .arg(100 * s.meshFraction, 0, 'f', 1)
+            .arg(100 * before, 0, 'f', 1));
+  check(bluishBefore < 50 && s.bluish > 2000,
+        QStringLiteral("through the cut the inside shows, tinted (%1 sampled pixels, %2 before the cut)").arg(s.bluish).arg(bluishBefore));
 
   // Face selection with the mouse on the result surface: a rectangle, then a click that
   // replaces it with one face; each is one undo step.
   window.crossSectionDock()->setEnabledCut(false);
+  studio.document().undoStack()->undo();  // the colour
+  studio.document().undoStack()->undo();  // the visibility
   const ModelId result = studio.document().models().back().id;
   window.modelsDock()->setCurrentModel(result);
   window.viewport()->setTool(Viewport::Tool::RectangleSelect);

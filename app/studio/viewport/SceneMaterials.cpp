@@ -1,5 +1,6 @@
 #include "viewport/SceneMaterials.h"
 
+#include <Qt3DRender/QCullFace>
 #include <Qt3DRender/QDepthTest>
 #include <Qt3DRender/QEffect>
 #include <Qt3DRender/QGraphicsApiFilter>
@@ -58,7 +59,9 @@ void main() {
   if (dot(n, v) < 0.0) n = -n;  // two-sided: open surfaces and cut cells show both sides
   float diffuse = max(dot(n, v), 0.0);
   float specular = pow(diffuse, 40.0) * 0.15;
-  fragColor = vec4(color * (0.3 + 0.7 * diffuse) + vec3(specular), 1.0);
+  // Seen through a cut, the inside of a surface gets a cool tint so that it reads as inside.
+  vec3 c = clipEnabled > 0.5 && !gl_FrontFacing ? mix(color, vec3(0.45, 0.55, 0.75), 0.7) : color;
+  fragColor = vec4(c * (0.3 + 0.7 * diffuse) + vec3(specular), 1.0);
 }
 )";
 
@@ -143,8 +146,14 @@ SceneMaterials::SceneMaterials(Qt3DCore::QNode* parent) {
   auto* points = new QPointSize;
   points->setSizeMode(QPointSize::Fixed);
   points->setValue(3.0f);
-  effects_[int(Kind::Surface)] = makeEffect(parent, kLitVertex, kLitFragment, {depth(QDepthTest::Less), offset});
-  effects_[int(Kind::Overlay)] = makeEffect(parent, kLitVertex, kLitFragment, {depth(QDepthTest::LessOrEqual)});
+  // Qt3D culls back faces unless told otherwise; a cut surface must show its inside.
+  auto twoSided = [] {
+    auto* c = new QCullFace;
+    c->setMode(QCullFace::NoCulling);
+    return c;
+  };
+  effects_[int(Kind::Surface)] = makeEffect(parent, kLitVertex, kLitFragment, {depth(QDepthTest::Less), offset, twoSided()});
+  effects_[int(Kind::Overlay)] = makeEffect(parent, kLitVertex, kLitFragment, {depth(QDepthTest::LessOrEqual), twoSided()});
   effects_[int(Kind::Lines)] = makeEffect(parent, kFlatVertex, kFlatFragment, {depth(QDepthTest::LessOrEqual)});
   effects_[int(Kind::Points)] = makeEffect(parent, kFlatVertex, kFlatFragment, {depth(QDepthTest::LessOrEqual), points});
   effects_[int(Kind::Background)] = makeEffect(parent, kBackgroundVertex, kBackgroundFragment, {depth(QDepthTest::Always), new QNoDepthMask});
