@@ -1,6 +1,7 @@
 // Not a test: drives bimesh-studio through a few typical states and takes a screenshot of each
 // (import -window root), for docs/screenshots. Run it under Xvfb:
 //   xvfb-run -a -s '-screen 0 1280x800x24' bimesh_studio_tour OUTDIR EXAMPLE.off [TETS.ele]
+//   ... bimesh_studio_tour --chain OUTDIR EXAMPLE.off   (remesh, tets, smoothing from the menus)
 #include "Studio.h"
 #include "panel/StagePanel.h"
 #include "quality/QualityDock.h"
@@ -11,6 +12,7 @@
 #include "ui/PluginsDialog.h"
 #include "viewport/Viewport.h"
 
+#include <QAction>
 #include <QApplication>
 #include <QDockWidget>
 #include <QElapsedTimer>
@@ -115,6 +117,80 @@ int probe(MainWindow& w, Studio& studio, const QStringList& files) {
   return 0;
 }
 
+// --chain OUTDIR EXAMPLE.off: what a user does first — open the example, then remesh, generate
+// tets and smooth them from the Stages menu and the panel's Run button (default parameters), then
+// cut the tets, colour them by quality, undo and redo. Screenshots and timings along the way.
+int chain(MainWindow& w, Studio& studio, const QString& example) {
+  Document& doc = studio.document();
+  const ModelId surface = open(studio, w, example);
+  settle(w);
+  shot("c01-opened.png");
+  ModelId last = surface;
+  int n = 2;
+  for (const char* id : {"surface.remesh", "tet.generate", "tet.smooth"}) {
+    QAction* a = w.findChild<QAction*>(QStringLiteral("stage:") + QLatin1String(id));
+    if (!a) {
+      std::printf("no stage %s\n", id);
+      return 1;
+    }
+    w.modelsDock()->setCurrentModel(last);
+    a->trigger();
+    settle(w, 200);
+    bool finished = false, committed = false;
+    auto c = QObject::connect(&studio.runner(), &StageRunner::jobFinished, [&](StageJob*, bool ok) {
+      finished = true;
+      committed = ok;
+    });
+    QElapsedTimer t;
+    t.start();
+    Stall stall;
+    w.stagePanel()->runButton()->click();
+    QTest::qWaitFor([&] { return finished || t.elapsed() > 3000; }, 10000);
+    const QString running = QStringLiteral("c%1a-%2-running.png").arg(n, 2, 10, QLatin1Char('0')).arg(QLatin1String(id));
+    if (!finished) shot(qPrintable(running));
+    QTest::qWaitFor([&] { return finished; }, 1800000);
+    QObject::disconnect(c);
+    std::printf("%s: %s after %lld ms, longest GUI stall %lld ms\n", id, committed ? "committed" : "NOT committed", t.elapsed(),
+                stall.worst);
+    if (!committed) return 1;
+    last = doc.models().back().id;
+    settle(w);
+    shot(qPrintable(QStringLiteral("c%1b-%2-done.png").arg(n, 2, 10, QLatin1Char('0')).arg(QLatin1String(id))));
+    ++n;
+  }
+  // Only the smoothed tets on screen, cut in half, coloured by quality, with the histogram.
+  for (const Model& m : doc.models()) doc.setVisible(m.id, m.id == last);
+  w.modelsDock()->setCurrentModel(last);
+  w.viewport()->fitToView();
+  raise(w, "crossSectionDock");
+  w.crossSectionDock()->setOrientation(0);
+  w.crossSectionDock()->setDepth(0.5);
+  w.crossSectionDock()->setEnabledCut(true);
+  settle(w);
+  shot("c05-tets-cut.png");
+  w.viewport()->setQualityColors(true);
+  w.findChild<QWidget*>(QStringLiteral("qualityLegend"))->show();
+  raise(w, "qualityDock");
+  QTest::qWaitFor([&] { return !w.qualityDock()->bars().empty(); }, 120000);
+  settle(w);
+  shot("c06-tets-cut-quality.png");
+  w.qualityDock()->clickBar(0);
+  settle(w);
+  shot("c07-worst-bar-highlighted.png");
+  w.viewport()->clearHighlight();
+  // Undo the three stages, then redo them.
+  const std::size_t models = doc.models().size();
+  for (int i = 0; i < 3; ++i) doc.undoStack()->undo();
+  settle(w);
+  std::printf("undo x3: %zu -> %zu models\n", models, doc.models().size());
+  shot("c08-after-undo.png");
+  for (int i = 0; i < 3; ++i) doc.undoStack()->redo();
+  settle(w);
+  std::printf("redo x3: %zu models\n", doc.models().size());
+  shot("c09-after-redo.png");
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -137,6 +213,14 @@ int main(int argc, char** argv) {
     QStringList files;
     for (int i = 2; i < argc; ++i) files << QString::fromLocal8Bit(argv[i]);
     const int rc = probe(w, studio, files);
+    studio.document().undoStack()->setClean();
+    w.close();
+    return rc;
+  }
+  if (outDir == QLatin1String("--chain")) {
+    if (argc < 4) return 2;
+    outDir = QString::fromLocal8Bit(argv[2]);
+    const int rc = chain(w, studio, QString::fromLocal8Bit(argv[3]));
     studio.document().undoStack()->setClean();
     w.close();
     return rc;
