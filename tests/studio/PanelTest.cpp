@@ -26,6 +26,23 @@ void typeInto(QWidget* w, const QString& text) {
   QTest::keyClicks(w, text);
   QTest::keyClick(w, Qt::Key_Tab);
 }
+// Takes only tet meshes; its id sorts first, so a panel starts on it.
+class TetsOnlyStage : public Stage {
+public:
+  TetsOnlyStage() {
+    info_.id = "a.tets_only";
+    info_.version = "1.0.0";
+    info_.title = "Tets only";
+    info_.category = "Test";
+    info_.inputs = {{"tets", kinds(DataKind::TetMesh), "Tets", "", false}};
+    info_.outputs = {{"tets", kinds(DataKind::TetMesh), "Tets", "", false}};
+  }
+  const StageInfo& info() const override { return info_; }
+  StageOutput run(const StageInputs&, const ParamSet&, Progress&) const override { return {}; }
+
+private:
+  StageInfo info_;
+};
 }  // namespace
 
 class PanelTest : public QObject {
@@ -173,6 +190,25 @@ private slots:
     QCOMPARE(faces->currentData().toULongLong(), sel);
     const StageRequest r = panel.request();
     QCOMPARE(r.inputs.size(), std::size_t(2));
+  }
+
+  void startsOnAStageThatTakesTheCurrentModel() {
+    const auto dir = support::scratch("panel_first_stage");
+    Studio studio(Studio::Plugins::None);
+    studio.registry().add(std::make_shared<TetsOnlyStage>());
+    studio.registry().add(std::make_shared<support::KeepFacesStage>());
+    studio.registry().add(std::make_shared<support::EchoParamsStage>());
+    StagePanel panel(studio);
+    QCOMPARE(panel.stageId(), QStringLiteral("a.tets_only"));
+    const ModelId a = support::openAndWait(studio, support::writeSphere(dir));
+    panel.setCurrentModel(a);
+    QCOMPARE(panel.stageId(), QStringLiteral("test.echo"));  // the first by id that takes a surface
+    QCOMPARE(panel.inputSelector(QStringLiteral("surface"))->currentData().toULongLong(), qulonglong(a));
+    QVERIFY(panel.runButton()->isEnabled());
+    // A stage the user chose stays, even if it cannot take the current model.
+    panel.setStage(QStringLiteral("a.tets_only"));
+    panel.setCurrentModel(a);
+    QCOMPARE(panel.stageId(), QStringLiteral("a.tets_only"));
   }
 
   void missingInputIsReportedNotRun() {

@@ -78,13 +78,16 @@ StagePanel::StagePanel(Studio& studio, QWidget* parent) : QWidget(parent), studi
   });
   connect(&doc, &Document::cleared, this, &StagePanel::refreshInputs);
 
-  if (stageBox_->count() > 0) setStage(stageBox_->itemData(0).toString());
-  else help_->setText(tr("No stage plugins are loaded; see Help › Plugins."));
+  if (stageBox_->count() > 0) {
+    setStage(stageBox_->itemData(0).toString());
+    userChose_ = false;  // only a placeholder until a model is current
+  } else help_->setText(tr("No stage plugins are loaded; see Help › Plugins."));
 }
 
 void StagePanel::setStage(const QString& id) {
-  if (id == stageId_ && form_->layout()->count() > 0) return;
   if (!studio_.registry().find(id.toStdString())) return;
+  userChose_ = true;
+  if (id == stageId_ && form_->layout()->count() > 0) return;
   rememberValues();
   stageId_ = id;
   const int i = stageBox_->findData(id);
@@ -254,8 +257,26 @@ void StagePanel::updateDiagonal() {
 
 void StagePanel::setCurrentModel(ModelId id) {
   current_ = id;
-  // Point the first input at the model the user is looking at.
+  // Until the user picks a stage, show one that can run on this model: the first (by id) whose
+  // first input takes exactly its kind, else the first that takes it at all.
+  const Model* m = studio_.document().model(id);
   StagePtr stage = studio_.registry().find(stageId_.toStdString());
+  if (!userChose_ && m && m->data.kind() != DataKind::Selection &&
+      (!stage || stage->info().inputs.empty() || !accepts(stage->info().inputs.front().kinds, m->data.kind()))) {
+    QString exact, any;
+    for (const StagePtr& s : studio_.registry().stages()) {
+      const StageInfo& info = s->info();
+      if (info.inputs.empty() || !accepts(info.inputs.front().kinds, m->data.kind())) continue;
+      if (any.isEmpty()) any = QString::fromStdString(info.id);
+      if (exact.isEmpty() && info.inputs.front().kinds == kinds(m->data.kind())) exact = QString::fromStdString(info.id);
+    }
+    if (!(exact.isEmpty() ? any : exact).isEmpty()) {
+      setStage(exact.isEmpty() ? any : exact);
+      userChose_ = false;
+      stage = studio_.registry().find(stageId_.toStdString());
+    }
+  }
+  // Point the first input at the model the user is looking at.
   if (stage && !stage->info().inputs.empty()) setInput(QString::fromStdString(stage->info().inputs.front().role), id);
 }
 

@@ -30,7 +30,8 @@ public:
 
   void setStage(const QString& id);
   QString stageId() const { return stageId_; }
-  // Follows the models dock: new inputs default to the current model.
+  // Follows the models dock: new inputs default to the current model. Until a stage was chosen
+  // (setStage), switches to a stage that can run on the model.
   void setCurrentModel(ModelId id);
 
   ParamEditor* editor(const QString& key) const;
@@ -60,6 +61,7 @@ private:
   Studio& studio_;
   QString stageId_;
   ModelId current_ = 0;
+  bool userChose_ = false;  // false while the stage is only the panel's first pick
   QComboBox* stageBox_;
   QLabel* help_;
   QWidget* form_ = nullptr;
