@@ -109,6 +109,11 @@ private slots:
     QVERIFY(out->visible);
     const DataNode* node = studio.document().provenance().node(out->node);
     QVERIFY(node && node->kind == DataNode::Kind::Stage);
+    QCOMPARE(out->name, QStringLiteral("sphere · Echo parameters"));
+    // A result of a result: the tree shows the chain, the name stays short.
+    const ModelId first = kids[0];
+    QVERIFY(support::runAndWait(studio, {"test.echo", {{"surface", first}}, {}, false}).committed);
+    QCOMPARE(studio.document().model(studio.document().children(first).at(0))->name, QStringLiteral("sphere · Echo parameters"));
   }
 
   void badRequestsAreRefused() {

@@ -136,6 +136,25 @@ int chain(MainWindow& w, Studio& studio, const QString& example) {
     w.modelsDock()->setCurrentModel(last);
     a->trigger();
     settle(w, 200);
+    // First a run cancelled after two seconds: it must stop soon and leave the document as it was.
+    {
+      const std::size_t models = doc.models().size();
+      const int undoCount = doc.undoStack()->count();
+      bool done = false, ok = true;
+      auto c = QObject::connect(&studio.runner(), &StageRunner::jobFinished, [&](StageJob*, bool k) {
+        done = true;
+        ok = k;
+      });
+      w.stagePanel()->runButton()->click();
+      QTest::qWaitFor([&] { return done; }, 2000);
+      QElapsedTimer t;
+      t.start();
+      if (!done) w.stagePanel()->cancelButton()->click();
+      QTest::qWaitFor([&] { return done; }, 600000);
+      QObject::disconnect(c);
+      std::printf("%s cancelled: stopped %lld ms after Cancel, committed=%d, models %zu -> %zu, undo steps %d -> %d\n", id,
+                  t.elapsed(), int(ok), models, doc.models().size(), undoCount, doc.undoStack()->count());
+    }
     bool finished = false, committed = false;
     auto c = QObject::connect(&studio.runner(), &StageRunner::jobFinished, [&](StageJob*, bool ok) {
       finished = true;
@@ -147,7 +166,10 @@ int chain(MainWindow& w, Studio& studio, const QString& example) {
     w.stagePanel()->runButton()->click();
     QTest::qWaitFor([&] { return finished || t.elapsed() > 3000; }, 10000);
     const QString running = QStringLiteral("c%1a-%2-running.png").arg(n, 2, 10, QLatin1Char('0')).arg(QLatin1String(id));
+    const qint64 stallBeforeShot = stall.worst;
     if (!finished) shot(qPrintable(running));
+    stall.worst = stallBeforeShot;  // the screenshot itself blocks the GUI thread
+    stall.last = stall.clock.elapsed();
     QTest::qWaitFor([&] { return finished; }, 1800000);
     QObject::disconnect(c);
     std::printf("%s: %s after %lld ms, longest GUI stall %lld ms\n", id, committed ? "committed" : "NOT committed", t.elapsed(),
@@ -174,7 +196,12 @@ int chain(MainWindow& w, Studio& studio, const QString& example) {
   QTest::qWaitFor([&] { return !w.qualityDock()->bars().empty(); }, 120000);
   settle(w);
   shot("c06-tets-cut-quality.png");
-  w.qualityDock()->clickBar(0);
+  {
+    const auto bars = w.qualityDock()->bars();
+    int worst = 0;
+    while (worst + 1 < int(bars.size()) && bars[std::size_t(worst)] == 0) ++worst;
+    w.qualityDock()->clickBar(worst);
+  }
   settle(w);
   shot("c07-worst-bar-highlighted.png");
   w.viewport()->clearHighlight();

@@ -147,7 +147,9 @@ bool StageRunner::commit(StageJob* job) {
             return nullptr;
           }())
         label = stageText(info, p->label);
-    m.name = sourceName.isEmpty() ? label : QStringLiteral("%1 · %2").arg(sourceName, label);
+    // The tree shows the chain of stages; the name keeps only the first model's name.
+    const QString stem = sourceName.section(QStringLiteral(" · "), 0, 0);
+    m.name = stem.isEmpty() ? label : QStringLiteral("%1 · %2").arg(stem, label);
     new AddModelCommand(doc_, std::move(m), QString(), macro);
     if (data.kind() == DataKind::Surface || data.kind() == DataKind::TetMesh) hideSource = true;
   }
