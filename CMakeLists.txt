@@ -17,6 +17,10 @@ set(BIMESH_MESHCHECK "${CMAKE_CURRENT_SOURCE_DIR}/../shared/tools/meshcheck.py" 
     "The independent mesh quality judge used by the agreement tests")
 
 include(BimeshOptions)
+# The hosts look for plugins in <bin>/../lib/bimesh/plugins (core/pluginhost), so the private
+# library folder is lib/bimesh whatever GNUInstallDirs picks (lib64, lib/<multiarch> under /usr).
+set(BIMESH_INSTALL_LIBDIR "lib/bimesh")
+set(BIMESH_INSTALL_PLUGINDIR "lib/bimesh/plugins")
 include(BimeshDependencies)
 include(BimeshPlugin)
 
@@ -33,3 +37,7 @@ if(BIMESH_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
 add_subdirectory(packaging)
+if(BIMESH_BUILD_TESTS)
+  # The packages, installed into a throwaway root, and the SDK used from outside the tree.
+  add_subdirectory(tests/packaging)
+endif()

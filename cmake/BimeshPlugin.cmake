@@ -1,3 +1,13 @@
+# The stage API version, from the one place that defines it, for the SDK and its plugin helper.
+file(STRINGS "${PROJECT_SOURCE_DIR}/core/include/bimesh/stage/Stage.h" _api_line
+     REGEX "kStageApiVersion = [0-9]+;")
+string(REGEX MATCH "[0-9]+" BIMESH_STAGE_API "${_api_line}")
+if(NOT BIMESH_STAGE_API)
+  message(FATAL_ERROR "cannot read kStageApiVersion from core/include/bimesh/stage/Stage.h")
+endif()
+set(bimesh_STAGE_API ${BIMESH_STAGE_API})
+include(bimeshStagePlugin)
+
 # bimesh_add_plugin(<name> SOURCES <files...> [LIBRARIES <libs...>])
 #
 # Builds a stage plugin: a Qt plugin MODULE with JSON metadata (<name>.json next to the sources)

@@ -77,8 +77,10 @@ target_link_libraries(bimesh_core
   PRIVATE bimesh_warnings OpenMeshTools TBB::tbb ${VTK_LIBRARIES} ZLIB::ZLIB)
 target_compile_definitions(bimesh_core PUBLIC _USE_MATH_DEFINES)
 vtk_module_autoinit(TARGETS bimesh_core MODULES ${VTK_LIBRARIES})
+# Installed as bimesh::core of the SDK (packaging/ writes the package config).
+set_target_properties(bimesh_core PROPERTIES EXPORT_NAME core)
 install(TARGETS bimesh_core EXPORT bimeshTargets
   LIBRARY DESTINATION "${BIMESH_INSTALL_LIBDIR}" COMPONENT runtime NAMELINK_COMPONENT sdk)
-install(DIRECTORY include/bimesh DESTINATION include COMPONENT sdk)
+install(DIRECTORY include/bimesh DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}" COMPONENT sdk)
 
 add_subdirectory(pluginhost)

@@ -7,10 +7,12 @@ BIMESH_BUILD_PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev libgl-dev
 )
 # Tests: the independent judge's Python packages, meshio/gmsh/tetgen for interoperability, FreeSASA
-# for molecular surface areas, and an X server with Mesa's software OpenGL for the GUI tests.
+# for molecular surface areas, an X server with Mesa's software OpenGL for the GUI tests, and
+# dpkg-dev, file and desktop-file-utils for the packaging tests (cpack -G DEB, dpkg-shlibdeps).
 BIMESH_TEST_PACKAGES=(
   python3 python3-numpy python3-scipy python3-meshio python3-vtk9 gmsh tetgen freesasa
   xvfb xauth libgl1-mesa-dri libglx-mesa0 imagemagick
+  dpkg-dev file desktop-file-utils
 )
 
 bimesh_install_packages() {

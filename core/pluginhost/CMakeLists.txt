@@ -10,5 +10,6 @@ add_library(bimesh_pluginhost STATIC src/PluginManager.cpp)
 add_library(bimesh::pluginhost ALIAS bimesh_pluginhost)
 target_link_libraries(bimesh_pluginhost PUBLIC bimesh::pluginapi PRIVATE bimesh_warnings)
 
-install(TARGETS bimesh_pluginapi EXPORT bimeshTargets)
-install(DIRECTORY include/bimesh DESTINATION include COMPONENT sdk)
+set_target_properties(bimesh_pluginapi PROPERTIES EXPORT_NAME pluginapi)
+install(TARGETS bimesh_pluginapi EXPORT bimeshTargets COMPONENT sdk)
+install(DIRECTORY include/bimesh DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}" COMPONENT sdk)
