@@ -142,8 +142,10 @@ ScalarGrid makeGrid(const std::vector<Sphere>& spheres, double margin, double h)
   return grid;
 }
 
-// Components of the triangles with negative enclosed volume: the inner walls of cavities.
-TriangleArrays withoutCavities(const TriangleArrays& a, std::size_t& removed) {
+// Keeps the connected components of the triangles for which keep(enclosed volume) holds;
+// returns how many were dropped. Points are kept (unused ones are harmless to the mesh builder).
+template <class Keep>
+std::size_t keepComponents(TriangleArrays& a, Keep&& keep) {
   std::vector<std::int32_t> parent(a.points.size());
   std::iota(parent.begin(), parent.end(), 0);
   auto find = [&](std::int32_t x) {
@@ -157,19 +159,18 @@ TriangleArrays withoutCavities(const TriangleArrays& a, std::size_t& removed) {
   std::vector<double> volume(a.points.size(), 0.0);
   for (const Triangle& t : a.triangles)
     volume[find(t[0])] += a.points[t[0]].dot(a.points[t[1]].cross(a.points[t[2]])) / 6;
-  TriangleArrays out;
-  out.points = a.points;
   std::vector<char> dropped(a.points.size(), 0);
+  std::size_t kept = 0;
   for (const Triangle& t : a.triangles) {
     const std::int32_t root = find(t[0]);
-    if (volume[root] < 0) {
+    if (!keep(volume[root])) {
       dropped[root] = 1;
       continue;
     }
-    out.triangles.push_back(t);
+    a.triangles[kept++] = t;
   }
-  removed = std::size_t(std::count(dropped.begin(), dropped.end(), 1));
-  return out;
+  a.triangles.resize(kept);
+  return std::size_t(std::count(dropped.begin(), dropped.end(), 1));
 }
 
 // Moves every vertex onto the exact surface; moves that would turn a triangle over are undone.
@@ -340,15 +341,21 @@ MolecularSurfaceResult molecularSurface(const std::vector<Sphere>& atoms, const 
   TriangleArrays extracted = marchingCubes(field);
   field = {};
   if (extracted.triangles.empty()) throw StageFailure("no surface at this resolution; use a finer grid spacing");
+  // Bubbles of a few grid cells are below the resolution; the remeshing would fold them flat.
+  const double tiny = 2 * h * h * h;
+  const std::size_t bubbles = keepComponents(extracted, [&](double v) { return std::abs(v) >= tiny; });
+  metrics.set("bubbles_removed", bubbles);
   if (!o.keepCavities) {
-    std::size_t cavities = 0;
-    extracted = withoutCavities(extracted, cavities);
+    const std::size_t cavities = keepComponents(extracted, [](double v) { return v >= 0; });
     metrics.set("cavities_removed", cavities);
     if (cavities) result.log.push_back(std::to_string(cavities) + " inner cavity surfaces were removed");
   }
+  if (extracted.triangles.empty()) throw StageFailure("no surface at this resolution; use a finer grid spacing");
   SurfaceMesh mesh = buildSurfaceMesh(extracted);
   extracted = {};
-  std::size_t reverted = projectOntoSurface(mesh, onSurface);
+  // With improvement, the marching-cubes surface (within a fraction of a cell of the exact one)
+  // is the reference, and the vertices go onto the exact surface once, at the end.
+  std::size_t reverted = o.improve ? 0 : projectOntoSurface(mesh, onSurface);
   timer.lap("extraction");
   progress.throwIfCancelled();
 
@@ -358,7 +365,7 @@ MolecularSurfaceResult molecularSurface(const std::vector<Sphere>& atoms, const 
     const TriangleArrays reference = toArrays(mesh, false);
     const TriangleBvh referenceBvh(reference.points, reference.triangles);
     const ShapeConstraint shape{&referenceBvh, 0.5 * h, &reference};
-    // The vertices are on the exact surface already: a few smoothing steps spread them out.
+    // Marching cubes' vertices are bunched at the cell edges: a few smoothing steps spread them out.
     SmoothingOptions smoothing;
     smoothing.iterations = 3;
     const Progress smoothingProgress = progress.subRange(0.45, 0.55);
@@ -390,6 +397,7 @@ MolecularSurfaceResult molecularSurface(const std::vector<Sphere>& atoms, const 
       metrics.set("repair.bad_before", rr.badBefore);
       metrics.set("repair.bad_after", rr.badAfter);
     }
+    metrics.set("repair.passes", rr.passes);
     timer.lap("angle_repair");
     progress.report(0.88, "projecting onto the exact surface");
     reverted += projectOntoSurface(mesh, onSurface);
@@ -408,8 +416,13 @@ MolecularSurfaceResult molecularSurface(const std::vector<Sphere>& atoms, const 
     timer.lap("creases");
   }
 
-  // 5. Check and measure.
+  // 5. Check and measure. Parts the improvement folded flat (two triangles back to back) go.
   TriangleArrays out = toArrays(mesh, false);
+  if (const std::size_t flat = keepComponents(out, [&](double v) { return std::abs(v) >= 1e-3 * tiny; })) {
+    metrics.set("flat_parts_removed", flat);
+    mesh = buildSurfaceMesh(out);
+    out = toArrays(mesh, false);
+  }
   const SurfaceQuality q = analyzeSurface(out.points, out.triangles);
   if (!q.closed || !q.manifold || !q.consistentlyOriented)
     throw StageFailure("internal error: the molecular surface is not a closed oriented manifold (" +
