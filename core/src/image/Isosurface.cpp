@@ -25,6 +25,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <chrono>
 #include <cmath>
 #include <deque>
 #include <unordered_map>
@@ -398,6 +399,12 @@ std::optional<IndexBox> indexBoxOf(const ImageVolume& image, const BoundingBox& 
 IsosurfaceResult extractIsosurface(const ImageVolume& image, const IsosurfaceOptions& o, const Progress& progress) {
   IsosurfaceResult result;
   Metrics& metrics = result.metrics;
+  auto lapStart = std::chrono::steady_clock::now();
+  auto lap = [&](const char* phase) {
+    const auto now = std::chrono::steady_clock::now();
+    metrics.set(std::string("seconds.") + phase, std::chrono::duration<double>(now - lapStart).count());
+    lapStart = now;
+  };
   if (image.voxelCount() == 0 || image.voxels.size() != image.voxelCount()) throw InputError("the image has no voxels");
   if (o.downsample < 1) throw ParamError("downsample: the factor must be at least 1");
   const bool labelMode = !o.labels.empty() || (image.isLabelImage && !o.level);
@@ -432,6 +439,7 @@ IsosurfaceResult extractIsosurface(const ImageVolume& image, const IsosurfaceOpt
   }
   metrics.set("field.dims", std::vector<std::int64_t>{f.geometry.dims[0], f.geometry.dims[1], f.geometry.dims[2]});
   progress.throwIfCancelled();
+  lap("prepare");
 
   // 2. The level.
   const Range range = rangeOf(f);
@@ -486,6 +494,7 @@ IsosurfaceResult extractIsosurface(const ImageVolume& image, const IsosurfaceOpt
   const PaddedSampler sample(f, level, delta, pad, mask ? &*mask : nullptr);
   Extraction ex = extractSlabs(f, sample, level, o.slabVoxels, progress.subRange(0.25, 0.85));
   metrics.set("slabs", ex.slabs);
+  lap("extract");
   if (ex.arrays.triangles.empty()) throw StageFailure("the surface is empty");
 
   // 5. Physical coordinates, outward orientation, the mesh.
@@ -500,7 +509,9 @@ IsosurfaceResult extractIsosurface(const ImageVolume& image, const IsosurfaceOpt
     for (Triangle& t : ex.arrays.triangles) std::swap(t[1], t[2]);
   SurfaceBuildReport report;
   result.mesh = buildSurfaceMesh(ex.arrays, &report);
+  lap("mesh");
   const SurfaceQuality q = analyzeSurface(ex.arrays.points, ex.arrays.triangles);
+  lap("check");
   addSurfaceMetrics(metrics, q, false);
   if (!q.closed || !q.manifold || report.duplicatedVertices)
     throw StageFailure("internal error: the iso-surface is not a closed manifold (" + std::to_string(q.boundaryEdges) +
