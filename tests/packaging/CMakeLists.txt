@@ -20,11 +20,17 @@ else()
   set(_studio 0)
 endif()
 
+# Compiled translations the package must hold (none when Qt's LinguistTools are missing).
+set(_qm "")
+if(TARGET bimesh_studio_lrelease)
+  set(_qm "bimesh_de.qm")
+endif()
+
 set(_work "${CMAKE_CURRENT_BINARY_DIR}/work")
 add_test(NAME packaging.deb
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/deb-test.sh"
           "${CMAKE_CPACK_COMMAND}" "${PROJECT_BINARY_DIR}/CPackConfig.cmake" "${_work}"
-          "${PROJECT_VERSION}" "${_plugin_arg}" "${_studio}" "$<TARGET_FILE:bimesh_cli>")
+          "${PROJECT_VERSION}" "${_plugin_arg}" "${_studio}" "$<TARGET_FILE:bimesh_cli>" "${_qm}")
 set_tests_properties(packaging.deb PROPERTIES LABELS packaging TIMEOUT 300
   FIXTURES_SETUP bimesh_installed_root)
 

@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # Builds the .deb packages and the .tar.gz, unpacks them into a throwaway root and runs the
 # installed tools from there, with no build-tree paths in the environment.
-#   deb-test.sh CPACK CPACK_CONFIG WORK VERSION PLUGIN_FILES(comma-separated) HAS_STUDIO BUILD_CLI
+#   deb-test.sh CPACK CPACK_CONFIG WORK VERSION PLUGIN_FILES(comma-separated) HAS_STUDIO BUILD_CLI [QM_FILES]
 set -euo pipefail
-cpack=$1 config=$2 work=$3 version=$4 plugins=$5 studio=$6 build_cli=$7
+cpack=$1 config=$2 work=$3 version=$4 plugins=$5 studio=$6 build_cli=$7 qm=${8:-}
 fail() { echo "FAIL: $*" >&2; exit 1; }
 step() { echo "--- $*"; }
 contains() { grep -qF -- "$2" <<<"$1" || fail "$3"; }
@@ -46,6 +46,7 @@ if [ "$studio" = 1 ]; then
     contains "$files" "$f" "$deb lacks $f"
   done
 fi
+for q in $qm; do contains "$files" "./usr/share/bimesh/translations/$q" "$deb lacks the translation $q"; done
 for f in ./usr/include/bimesh/plugin/StagePlugin.h ./usr/include/bimesh/stage/Stage.h \
          ./usr/lib/bimesh/libbimesh.so ./usr/lib/cmake/bimesh/bimeshConfig.cmake \
          ./usr/lib/cmake/bimesh/bimeshTargets.cmake ./usr/lib/cmake/bimesh/bimeshStagePlugin.cmake; do
