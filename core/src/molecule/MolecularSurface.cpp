@@ -329,7 +329,8 @@ MolecularSurfaceResult molecularSurface(const std::vector<Sphere>& atoms, const 
         const double d = away.norm();
         if (d < 1e-12) break;
         const Vec3 next = n.point + (probe / d) * away;
-        const bool settled = (next - p).norm() < 1e-9;
+        // A step towards the nearest point keeps it the nearest one: no second query then.
+        const bool settled = d >= probe || (next - p).norm() < 1e-9;
         p = next;
         if (settled) break;
       }
