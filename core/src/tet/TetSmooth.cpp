@@ -198,7 +198,7 @@ Boundary findBoundary(const TetMesh& m, double featureAngle) {
     for (int k = 0; k < 3; ++k) {
       const double len = (m.points[f[k]] - m.points[f[(k + 1) % 3]]).norm();
       for (auto v : {f[k], f[(k + 1) % 3]})
-        b.maxSlide[v] = b.maxSlide[v] == 0.0 ? 0.2 * len : std::min(b.maxSlide[v], 0.2 * len);
+        b.maxSlide[v] = b.maxSlide[v] == 0.0 ? 0.35 * len : std::min(b.maxSlide[v], 0.35 * len);
     }
   b.patches.resize(m.points.size());
   for (std::size_t v = 0; v < m.points.size(); ++v) {
@@ -374,6 +374,9 @@ Vec3 closestOnTriangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& 
   return best;
 }
 
+// Boundary triangles at or above this smallest angle may get worse down to it.
+constexpr double kBoundaryAngleFloor = 30.0;
+
 class Smoother {
 public:
   Smoother(WorkMesh& w, const Boundary& b, const TetSmoothOptions& o, double maxDeviation)
@@ -417,6 +420,37 @@ public:
       }
     }
     return best;
+  }
+
+  // The smallest angle of the boundary triangles around v with v at x: a boundary vertex may not
+  // spoil them, as a tet on a bad boundary triangle cannot be a good tet.
+  double fanMinAngle(std::int32_t v, const Vec3& x) const {
+    double worst = 180.0;
+    for (std::int32_t f : b_.fan[v]) {
+      const TetFace& t = b_.faces[f];
+      Vec3 p[3];
+      for (int k = 0; k < 3; ++k) p[k] = t[k] == v ? x : w_.points[t[k]];
+      for (int k = 0; k < 3; ++k) {
+        const Vec3 u = p[(k + 1) % 3] - p[k], w = p[(k + 2) % 3] - p[k];
+        worst = std::min(worst, std::atan2(u.cross(w).norm(), u.dot(w)) * kDeg);
+      }
+    }
+    return worst;
+  }
+
+  // A boundary move keeps the fan's smallest angle above the floor (or at least not lower), and
+  // the fan near where the vertex was: sliding off a ridge that is not a crease would cut it off.
+  bool fanAcceptable(std::int32_t v, const Vec3& x, double before) const {
+    if (fanMinAngle(v, x) < std::min(before, kBoundaryAngleFloor)) return false;
+    const Vec3& was = b_.original[v];
+    double nearest = 1e300;
+    for (std::int32_t f : b_.fan[v]) {
+      const TetFace& t = b_.faces[f];
+      Vec3 p[3];
+      for (int k = 0; k < 3; ++k) p[k] = t[k] == v ? x : w_.points[t[k]];
+      nearest = std::min(nearest, (closestOnTriangle(was, p[0], p[1], p[2]) - was).squaredNorm());
+    }
+    return nearest <= maxDeviation_ * maxDeviation_;
   }
 
   // The ODT target of vertex v (unvalidated); returns false when it has none.
@@ -518,9 +552,12 @@ private:
     StarQuality limit;
     limit.maxCos = before.maxCos + 1e-12;
     limit.minCos = before.minCos - 1e-12;
+    const bool onBoundary = b_.kind[v] != VertexKind::Inner;
+    const double fanBefore = onBoundary ? fanMinAngle(v, x0) : 0.0;
     for (double step : {1.0, 0.5, 0.25}) {
       Vec3 y = x0 + step * (x - x0);
-      if (step < 1.0 && b_.kind[v] != VertexKind::Inner) y = projectBack(v, y);
+      if (step < 1.0 && onBoundary) y = projectBack(v, y);
+      if (onBoundary && !fanAcceptable(v, y, fanBefore)) continue;
       if (!starQuality(w_, s, y, perTet, o_.keepWorstAngles ? &limit : nullptr).valid) continue;
       w_.points[v] = y;
       return true;
@@ -751,13 +788,17 @@ private:
     Vec3 best = x0;
     double bestScore = worstAt(x0);
     const double start = bestScore;
+    const double fanBefore = kind != VertexKind::Inner ? smoother_.fanMinAngle(v, x0) : 0.0;
     for (double step = 0.3 * size; step > 0.002 * size; step *= 0.5) {
       bool improved = true;
       for (int rounds = 0; improved && rounds < 10; ++rounds) {
         improved = false;
         for (const Vec3& d : dirs) {
           Vec3 x = best + step * d;
-          if (kind != VertexKind::Inner) x = smoother_.projectBack(v, x);
+          if (kind != VertexKind::Inner) {
+            x = smoother_.projectBack(v, x);
+            if (!smoother_.fanAcceptable(v, x, fanBefore)) continue;
+          }
           const double sc = worstAt(x);
           if (sc > bestScore + 1e-12) {
             bestScore = sc;
