@@ -105,7 +105,8 @@ Data toData(MeshArrays&& m, const std::string& file, std::vector<std::string>& w
   if (m.triangles.empty()) io::failInput(file, "the file holds no triangles or tetrahedra");
   TriangleArrays arrays{std::move(m.points), std::move(m.triangles)};
   SurfaceBuildReport report;
-  auto mesh = std::make_shared<SurfaceMesh>(buildSurfaceMesh(arrays, &report));
+  auto mesh = std::make_shared<SurfaceMesh>();
+  buildSurfaceMesh(arrays, *mesh, &report);
   if (report.droppedDegenerate)
     warnings.push_back(std::to_string(report.droppedDegenerate) + " triangles that repeat a vertex were dropped");
   if (report.flippedFaces)

@@ -2,8 +2,10 @@
 #include <bimesh/mesh/SurfaceMesh.h>
 
 #include <OpenMesh/Core/System/omstream.hh>
+#include <tbb/parallel_sort.h>
 
 #include <algorithm>
+#include <stdexcept>
 #include <string>
 
 namespace bimesh {
@@ -44,7 +46,10 @@ Orientation orientConsistently(const std::vector<Triangle>& F, const std::vector
       edges.push_back({a < b ? (std::uint64_t(a) << 32 | b) : (std::uint64_t(b) << 32 | a), f, a < b});
     }
   }
-  std::sort(edges.begin(), edges.end(), [](const EdgeRef& x, const EdgeRef& y) { return x.key < y.key; });
+  // A total order, so the parallel sort gives the same result every time.
+  tbb::parallel_sort(edges.begin(), edges.end(), [](const EdgeRef& x, const EdgeRef& y) {
+    return x.key != y.key ? x.key < y.key : x.face < y.face;
+  });
   // Neighbours across manifold edges; `same` when both traverse the edge the same way.
   std::vector<std::uint32_t> offsets(F.size() + 1, 0);
   std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;  // (f, g | same << 31)
@@ -96,6 +101,13 @@ Orientation orientConsistently(const std::vector<Triangle>& F, const std::vector
 }  // namespace
 
 SurfaceMesh buildSurfaceMesh(const TriangleArrays& arrays, SurfaceBuildReport* report) {
+  SurfaceMesh mesh;
+  buildSurfaceMesh(arrays, mesh, report);
+  return mesh;
+}
+
+void buildSurfaceMesh(const TriangleArrays& arrays, SurfaceMesh& mesh, SurfaceBuildReport* report) {
+  if (mesh.n_vertices() != 0) throw std::logic_error("buildSurfaceMesh: the mesh to build into is not empty");
   SurfaceBuildReport local;
   SurfaceBuildReport& rep = report ? *report : local;
   rep = {};
@@ -117,7 +129,6 @@ SurfaceMesh buildSurfaceMesh(const TriangleArrays& arrays, SurfaceBuildReport* r
   }
   const Orientation orient = orientConsistently(F, valid);
 
-  SurfaceMesh mesh;
   mesh.reserve(n, 3 * F.size() / 2, F.size());
   std::vector<SurfaceMesh::VertexHandle> handles(n);
   for (std::size_t i = 0; i < n; ++i) handles[i] = mesh.add_vertex(SurfaceMesh::toPoint(arrays.points[i]));
@@ -185,7 +196,6 @@ SurfaceMesh buildSurfaceMesh(const TriangleArrays& arrays, SurfaceBuildReport* r
   }
   for (std::size_t i = 0; i < n; ++i)
     if (!used[i]) ++rep.unreferencedVertices;
-  return mesh;
 }
 
 TriangleArrays toArrays(const SurfaceMesh& mesh, bool asInput) {

@@ -2,6 +2,8 @@
 
 #include "util/UnionFind.h"
 
+#include <tbb/parallel_sort.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -135,7 +137,10 @@ SurfaceQuality analyzeSurface(const std::vector<Vec3>& P, const std::vector<Tria
       else edges.push_back({(std::uint64_t(j) << 32) | i, cj, ci, false});
     }
   }
-  std::sort(edges.begin(), edges.end(), [](const EdgeRef& a, const EdgeRef& b) { return a.key < b.key; });
+  // A total order, so the parallel sort gives the same result every time.
+  tbb::parallel_sort(edges.begin(), edges.end(), [](const EdgeRef& a, const EdgeRef& b) {
+    return a.key != b.key ? a.key < b.key : a.cornerLo < b.cornerLo;
+  });
 
   std::vector<char> referenced(P.size(), 0);
   for (const Triangle& t : F)

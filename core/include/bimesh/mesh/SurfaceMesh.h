@@ -64,6 +64,9 @@ struct SurfaceBuildReport {
 // triangles with a repeated vertex index cannot be represented; they are counted. Throws
 // InputError when an index is out of range.
 SurfaceMesh buildSurfaceMesh(const TriangleArrays& arrays, SurfaceBuildReport* report = nullptr);
+// The same into an empty mesh, e.g. one already on the heap: OpenMesh meshes cannot be moved,
+// only copied, which for millions of faces costs a noticeable share of the build.
+void buildSurfaceMesh(const TriangleArrays& arrays, SurfaceMesh& into, SurfaceBuildReport* report = nullptr);
 
 // Points and triangles of the mesh (deleted elements skipped, indices compacted). With asInput,
 // the differences recorded by buildSurfaceMesh are undone (split vertices welded, flipped faces
