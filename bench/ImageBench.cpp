@@ -105,7 +105,7 @@ int main(int argc, char** argv) {
   ProgressSink sink;
   IsosurfaceResult r = extractIsosurface(*image, {}, Progress(sink));
   std::printf("iso-surface:  %.2f s (CPU %.2f s) at level %.3f: %zu triangles, %zu vertices, %g slabs\n", seconds(start),
-              cpuSeconds() - cpu, r.level, r.mesh.n_faces(), r.mesh.n_vertices(), r.metrics.number("slabs"));
+              cpuSeconds() - cpu, r.level, r.mesh->n_faces(), r.mesh->n_vertices(), r.metrics.number("slabs"));
   std::printf("phases:");
   for (const Metric& m : r.metrics.items())
     if (m.key.rfind("seconds.", 0) == 0) std::printf(" %s %.2f s", m.key.c_str() + 8, r.metrics.number(m.key));

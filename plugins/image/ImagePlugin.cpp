@@ -131,7 +131,7 @@ public:
     StageOutput out;
     out.metrics = std::move(r.metrics);
     for (std::string& line : r.log) out.info(std::move(line));
-    out.add("surface", Data(std::make_shared<const SurfaceMesh>(std::move(r.mesh))));
+    out.add("surface", Data(std::shared_ptr<const SurfaceMesh>(std::move(r.mesh))));
     return out;
   }
 

@@ -58,7 +58,7 @@ IsosurfaceOptions atLevel(double level) {
 TEST(Isosurface, BallIsClosedOutwardAndOfTheRightSize) {
   const ImageVolume im = ballImage({32, 30, 28}, Vec3(15.5, 14.2, 13.7), 10);
   const IsosurfaceResult r = extract(im, atLevel(0));
-  const SurfaceQuality q = check(r.mesh);
+  const SurfaceQuality q = check(*r.mesh);
   EXPECT_EQ(q.components, 1u);
   EXPECT_EQ(q.genus.value_or(-1), 0);
   EXPECT_NEAR(q.volume, 4.0 / 3.0 * M_PI * 1000, 0.02 * 4.0 / 3.0 * M_PI * 1000);
@@ -73,11 +73,11 @@ TEST(Isosurface, PhysicalCoordinatesFollowSpacingOriginAndDirection) {
   im.direction = Eigen::AngleAxisd(0.7, Vec3(1, 1, 0).normalized()).toRotationMatrix() *
                  Eigen::Vector3d(1, 1, -1).asDiagonal().toDenseMatrix();
   const IsosurfaceResult r = extract(im, atLevel(0));
-  const SurfaceQuality q = check(r.mesh);
+  const SurfaceQuality q = check(*r.mesh);
   // The ball's centre voxel lands at its world point, and the surface's centroid there.
   Vec3 centroid = Vec3::Zero();
-  for (auto v : r.mesh.vertices()) centroid += r.mesh.position(v);
-  centroid /= double(r.mesh.n_vertices());
+  for (auto v : r.mesh->vertices()) centroid += r.mesh->position(v);
+  centroid /= double(r.mesh->n_vertices());
   EXPECT_LT((centroid - im.worldPoint(11, 9, 7)).norm(), 0.05);
   // Volume scales with the voxel volume: a ball of radius 5 voxels becomes an ellipsoid.
   const double expected = 4.0 / 3.0 * M_PI * 125 * 0.5 * 1.5 * 2.0;
@@ -88,9 +88,9 @@ TEST(Isosurface, SurfacesAtTheBorderAreClosed) {
   // Everything above the level reaches the image border: the padding closes it there.
   const ImageVolume im = makeImage({6, 7, 8}, [](const Vec3& p) { return float(p.x() + p.y()); });
   const IsosurfaceResult r = extract(im, atLevel(5.5));
-  check(r.mesh);
+  check(*r.mesh);
   const ImageVolume all = makeImage({4, 4, 4}, [](const Vec3&) { return 1.0f; });
-  const SurfaceQuality box = check(extract(all, atLevel(0.5)).mesh);
+  const SurfaceQuality box = check(*extract(all, atLevel(0.5)).mesh);
   // Closed half a voxel beyond the outer voxels: a 4^3 box with bevelled edges.
   EXPECT_GT(box.volume, 50.0);
   EXPECT_LT(box.volume, 64.0);
@@ -99,7 +99,7 @@ TEST(Isosurface, SurfacesAtTheBorderAreClosed) {
 TEST(Isosurface, LevelOnExactIntegerValuesStaysManifold) {
   // Integer data with the level equal to many voxel values.
   const ImageVolume im = makeImage({20, 20, 20}, [](const Vec3& p) { return float(std::round(8 - (p - Vec3(9.5, 9.5, 9.5)).norm())); });
-  for (double level : {0.0, 1.0, 3.0}) check(extract(im, atLevel(level)).mesh);
+  for (double level : {0.0, 1.0, 3.0}) check(*extract(im, atLevel(level)).mesh);
 }
 
 TEST(Isosurface, SlabsGiveTheSameSurfaceAsOneBlock) {
@@ -110,7 +110,7 @@ TEST(Isosurface, SlabsGiveTheSameSurfaceAsOneBlock) {
   const IsosurfaceResult a = extract(im, whole), b = extract(im, slabs);
   EXPECT_EQ(a.metrics.number("slabs"), 1);
   EXPECT_GT(b.metrics.number("slabs"), 10);
-  const SurfaceQuality qa = check(a.mesh), qb = check(b.mesh);
+  const SurfaceQuality qa = check(*a.mesh), qb = check(*b.mesh);
   EXPECT_EQ(qa.triangles, qb.triangles);
   EXPECT_EQ(qa.vertices, qb.vertices);
   EXPECT_NEAR(qa.area, qb.area, 1e-6 * qa.area);
@@ -126,16 +126,16 @@ TEST(Isosurface, LabelsAndLabelSets) {
     return 0.0f;
   });
   im.isLabelImage = true;
-  const SurfaceQuality all = check(extract(im, {}).mesh);
+  const SurfaceQuality all = check(*extract(im, {}).mesh);
   EXPECT_EQ(all.components, 2u);  // 4 and 5 touch
   IsosurfaceOptions one;
   one.labels = {2};
-  const SurfaceQuality two = check(extract(im, one).mesh);
+  const SurfaceQuality two = check(*extract(im, one).mesh);
   EXPECT_EQ(two.components, 1u);
   EXPECT_NEAR(two.volume, 7 * 8 * 8, 0.2 * 7 * 8 * 8);
   IsosurfaceOptions set;
   set.labels = parseIntegerRanges("4-5", "label");
-  const SurfaceQuality joined = check(extract(im, set).mesh);
+  const SurfaceQuality joined = check(*extract(im, set).mesh);
   EXPECT_EQ(joined.components, 1u);
   IsosurfaceOptions missing;
   missing.labels = {7};
@@ -169,14 +169,14 @@ TEST(Isosurface, LargestComponentAndCavities) {
     if ((p - Vec3(33, 15, 15)).norm() < 3) return 1.0f;
     return 0.0f;
   });
-  const SurfaceQuality all = check(extract(im, atLevel(0.5)).mesh);
+  const SurfaceQuality all = check(*extract(im, atLevel(0.5)).mesh);
   EXPECT_EQ(all.components, 3u);  // shell outside, cavity wall, blob
   IsosurfaceOptions largest = atLevel(0.5);
   largest.largestComponent = true;
-  EXPECT_EQ(check(extract(im, largest).mesh).components, 2u);
+  EXPECT_EQ(check(*extract(im, largest).mesh).components, 2u);
   IsosurfaceOptions filled = largest;
   filled.fillCavities = true;
-  const SurfaceQuality solid = check(extract(im, filled).mesh);
+  const SurfaceQuality solid = check(*extract(im, filled).mesh);
   EXPECT_EQ(solid.components, 1u);
   EXPECT_GT(solid.volume, all.volume);
 }
@@ -187,16 +187,16 @@ TEST(Isosurface, CropDownsampleAndSmoothing) {
   const double exact = 4.0 / 3.0 * M_PI * std::pow(7.0, 3);
   IsosurfaceOptions down = atLevel(0);
   down.downsample = 2;
-  const SurfaceQuality coarse = check(extract(im, down).mesh);
+  const SurfaceQuality coarse = check(*extract(im, down).mesh);
   EXPECT_NEAR(coarse.volume, exact, 0.05 * exact);
-  EXPECT_LT(coarse.triangles, check(extract(im, atLevel(0)).mesh).triangles / 2);
+  EXPECT_LT(coarse.triangles, check(*extract(im, atLevel(0)).mesh).triangles / 2);
   IsosurfaceOptions smooth = atLevel(0);
   smooth.sigma = Vec3::Constant(1.0);
-  EXPECT_NEAR(check(extract(im, smooth).mesh).volume, exact, 0.05 * exact);
+  EXPECT_NEAR(check(*extract(im, smooth).mesh).volume, exact, 0.05 * exact);
   // The half x >= 20 only: a closed half ball.
   IsosurfaceOptions half = atLevel(0);
   half.crop = IndexBox{{20, 0, 0}, {39, 39, 39}};
-  const SurfaceQuality h = check(extract(im, half).mesh);
+  const SurfaceQuality h = check(*extract(im, half).mesh);
   EXPECT_NEAR(h.volume, exact / 2, 0.08 * exact / 2);
   BoundingBox world;
   world.extend(im.worldPoint(20, 0, 0));
@@ -221,10 +221,10 @@ TEST(Isosurface, EveryVolumeOfSharedDataGivesAClosedSurface) {
     auto im = readFile(data / "volume" / name).data.get<ImageVolume>();
     ASSERT_TRUE(im);
     const IsosurfaceResult r = extract(*im, {});
-    const SurfaceQuality q = check(r.mesh);
+    const SurfaceQuality q = check(*r.mesh);
     EXPECT_GT(q.triangles, 100u);
     // The surface lies within the image's physical box (and its half-voxel padding).
-    const BoundingBox image = im->bounds(), surface = r.mesh.bounds();
+    const BoundingBox image = im->bounds(), surface = r.mesh->bounds();
     const double slack = im->spacing.maxCoeff() * 1.01;
     EXPECT_TRUE((surface.min.array() >= image.min.array() - slack).all());
     EXPECT_TRUE((surface.max.array() <= image.max.array() + slack).all());
@@ -233,5 +233,5 @@ TEST(Isosurface, EveryVolumeOfSharedDataGivesAClosedSurface) {
   auto torso = readFile(data / "volume/niivue_torsoLabel.nii.gz").data.get<ImageVolume>();
   IsosurfaceOptions three;
   three.labels = {3};
-  check(extract(*torso, three).mesh);
+  check(*extract(*torso, three).mesh);
 }

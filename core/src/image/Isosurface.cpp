@@ -508,7 +508,8 @@ IsosurfaceResult extractIsosurface(const ImageVolume& image, const IsosurfaceOpt
   if (g.direction.determinant() < 0)
     for (Triangle& t : ex.arrays.triangles) std::swap(t[1], t[2]);
   SurfaceBuildReport report;
-  result.mesh = buildSurfaceMesh(ex.arrays, &report);
+  result.mesh = std::make_shared<SurfaceMesh>();
+  buildSurfaceMesh(ex.arrays, *result.mesh, &report);
   lap("mesh");
   const SurfaceQuality q = analyzeSurface(ex.arrays.points, ex.arrays.triangles);
   lap("check");

@@ -2,6 +2,8 @@
 
 #include "util/UnionFind.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_reduce.h>
 #include <tbb/parallel_sort.h>
 
 #include <algorithm>
@@ -98,27 +100,57 @@ SurfaceQuality analyzeSurface(const std::vector<Vec3>& P, const std::vector<Tria
   q.minAngleHistogram = Histogram::make(0, 180, 180);
   if (F.empty()) return q;
 
-  q.minAngle = std::numeric_limits<double>::infinity();
-  q.maxAngle = -std::numeric_limits<double>::infinity();
-  q.minRadiusRatio = 1.0;
-  double ratioSum = 0;
-  for (const Triangle& t : F) {
-    const Vec3 &a = P[t[0]], &b = P[t[1]], &c = P[t[2]];
-    const auto ang = triangleAngles(a, b, c);
-    for (double x : ang) q.angleHistogram.add(x);
-    const double lo = std::min({ang[0], ang[1], ang[2]}), hi = std::max({ang[0], ang[1], ang[2]});
-    q.minAngleHistogram.add(lo);
-    q.minAngle = std::min(q.minAngle, lo);
-    q.maxAngle = std::max(q.maxAngle, hi);
-    const Vec3 cr = (b - a).cross(c - a);
-    const double area = 0.5 * cr.norm();
-    q.area += area;
-    q.volume += a.dot(b.cross(c)) / 6.0;
-    if (area <= 0.0) ++q.degenerateTriangles;
-    const double rr = triangleRadiusRatio(a, b, c);
-    q.minRadiusRatio = std::min(q.minRadiusRatio, rr);
-    ratioSum += rr;
-  }
+  // Per-triangle measures in parallel; the deterministic reduction adds the sums in the same
+  // order on every run, so areas and volumes do not change in their last digits.
+  struct Sums {
+    Histogram angles = Histogram::make(0, 180, 180), minAngles = Histogram::make(0, 180, 180);
+    double minAngle = std::numeric_limits<double>::infinity(), maxAngle = -std::numeric_limits<double>::infinity();
+    double minRadiusRatio = 1.0, ratioSum = 0, area = 0, volume = 0;
+    std::size_t degenerate = 0;
+  };
+  const Sums sums = tbb::parallel_deterministic_reduce(
+      tbb::blocked_range<std::size_t>(0, F.size(), 8192), Sums{},
+      [&](const tbb::blocked_range<std::size_t>& range, Sums s) {
+        for (std::size_t f = range.begin(); f < range.end(); ++f) {
+          const Triangle& t = F[f];
+          const Vec3 &a = P[t[0]], &b = P[t[1]], &c = P[t[2]];
+          const auto ang = triangleAngles(a, b, c);
+          for (double x : ang) s.angles.add(x);
+          const double lo = std::min({ang[0], ang[1], ang[2]}), hi = std::max({ang[0], ang[1], ang[2]});
+          s.minAngles.add(lo);
+          s.minAngle = std::min(s.minAngle, lo);
+          s.maxAngle = std::max(s.maxAngle, hi);
+          const double area = 0.5 * (b - a).cross(c - a).norm();
+          s.area += area;
+          s.volume += a.dot(b.cross(c)) / 6.0;
+          if (area <= 0.0) ++s.degenerate;
+          const double rr = triangleRadiusRatio(a, b, c);
+          s.minRadiusRatio = std::min(s.minRadiusRatio, rr);
+          s.ratioSum += rr;
+        }
+        return s;
+      },
+      [](Sums x, const Sums& y) {
+        for (std::size_t i = 0; i < x.angles.counts.size(); ++i) x.angles.counts[i] += y.angles.counts[i];
+        for (std::size_t i = 0; i < x.minAngles.counts.size(); ++i) x.minAngles.counts[i] += y.minAngles.counts[i];
+        x.minAngle = std::min(x.minAngle, y.minAngle);
+        x.maxAngle = std::max(x.maxAngle, y.maxAngle);
+        x.minRadiusRatio = std::min(x.minRadiusRatio, y.minRadiusRatio);
+        x.ratioSum += y.ratioSum;
+        x.area += y.area;
+        x.volume += y.volume;
+        x.degenerate += y.degenerate;
+        return x;
+      });
+  q.angleHistogram = sums.angles;
+  q.minAngleHistogram = sums.minAngles;
+  q.minAngle = sums.minAngle;
+  q.maxAngle = sums.maxAngle;
+  q.minRadiusRatio = sums.minRadiusRatio;
+  q.area = sums.area;
+  q.volume = sums.volume;
+  q.degenerateTriangles += sums.degenerate;
+  const double ratioSum = sums.ratioSum;
   q.meanRadiusRatio = ratioSum / double(F.size());
 
   // Edges as (low vertex, high vertex, corner of low, corner of high, direction).

@@ -11,6 +11,7 @@
 #include <bimesh/stage/Metrics.h>
 
 #include <array>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -40,7 +41,7 @@ struct IsosurfaceOptions {
 };
 
 struct IsosurfaceResult {
-  SurfaceMesh mesh;
+  std::shared_ptr<SurfaceMesh> mesh;  // on the heap: OpenMesh meshes copy, never move
   double level = 0;  // the level used (0.5 for labels)
   Metrics metrics;
   std::vector<std::string> log;
