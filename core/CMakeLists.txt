@@ -26,6 +26,12 @@ add_library(bimesh_core SHARED
   src/remesh/SignedDistance.cpp
   src/remesh/SurfaceImprove.cpp
   src/remesh/Remesh.cpp
+  src/edit/SurfaceEditing.cpp
+  src/edit/Soup.cpp
+  src/edit/FaceList.cpp
+  src/edit/FillHoles.cpp
+  src/edit/Orient.cpp
+  src/edit/Repair.cpp
   src/tet/Octree.cpp
   src/tet/BccLattice.cpp
   src/tet/MarchingTets.cpp

@@ -51,7 +51,16 @@ target_link_libraries(bimesh_image_molecule_tests PRIVATE bimesh_test_support GT
 target_compile_definitions(bimesh_image_molecule_tests PRIVATE ${_defs})
 add_dependencies(bimesh_image_molecule_tests bimesh_cli bimesh_plugin_image bimesh_plugin_molecule)
 
+# Surface editing and repair: the core tools on constructed and real defective meshes, and their
+# stages on the command line.
+add_executable(bimesh_edit_tests edit/FillHolesTest.cpp edit/RepairTest.cpp edit/OrientTest.cpp)
+target_link_libraries(bimesh_edit_tests PRIVATE bimesh_test_support GTest::gtest_main nlohmann_json::nlohmann_json
+  bimesh_warnings)
+target_compile_definitions(bimesh_edit_tests PRIVATE ${_defs})
+add_dependencies(bimesh_edit_tests bimesh_cli bimesh_plugin_edit)
+
 include(GoogleTest)
+gtest_discover_tests(bimesh_edit_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 gtest_discover_tests(bimesh_image_molecule_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 gtest_discover_tests(bimesh_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 gtest_discover_tests(bimesh_host_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300

@@ -443,7 +443,11 @@ void relaxVertex(SurfaceMesh& mesh, VH v, const Shape& shape, const Creases& cre
 void remeshIsotropic(SurfaceMesh& mesh, const IsotropicOptions& options, const ShapeConstraint& constraint,
                      const Progress* progress) {
   const Shape shape(constraint);
-  const double L = options.targetEdge, high = 4.0 / 3.0 * L, low = 4.0 / 5.0 * L;
+  auto target = [&](const Vec3& p) { return options.sizing ? options.sizing(p) : options.targetEdge; };
+  auto midpoint = [&](EH e) {
+    const HH h = mesh.halfedge_handle(e, 0);
+    return Vec3(0.5 * (mesh.position(mesh.to_vertex_handle(h)) + mesh.position(mesh.from_vertex_handle(h))));
+  };
   const MinAngleScore minAngle;
   Creases creases(options.featureAngle);
   for (int it = 0; it < options.iterations; ++it) {
@@ -456,16 +460,18 @@ void remeshIsotropic(SurfaceMesh& mesh, const IsotropicOptions& options, const S
     for (int pass = 0; pass < 10; ++pass) {
       std::vector<EH> longEdges;
       for (EH e : mesh.edges())
-        if (edgeLength(mesh, e) > high) longEdges.push_back(e);
+        if (edgeLength(mesh, e) > 4.0 / 3.0 * target(midpoint(e)) && !(options.keepBoundary && mesh.is_boundary(e)))
+          longEdges.push_back(e);
       if (longEdges.empty()) break;
       for (EH e : longEdges) splitEdge(mesh, e, shape, creases);
     }
     // Collapse short edges when no long edge results.
     for (EH e : mesh.edges()) {
-      if (mesh.status(e).deleted() || edgeLength(mesh, e) >= low) continue;
+      if (mesh.status(e).deleted() || edgeLength(mesh, e) >= 4.0 / 5.0 * target(midpoint(e))) continue;
       for (int side = 0; side < 2; ++side) {
         const HH h = mesh.halfedge_handle(e, side);
         const VH from = mesh.from_vertex_handle(h), to = mesh.to_vertex_handle(h);
+        const double high = 4.0 / 3.0 * target(mesh.position(to));
         bool makesLong = false;
         for (VH w : mesh.vv_range(from))
           if ((mesh.position(w) - mesh.position(to)).norm() > high) makesLong = true;

@@ -7,6 +7,8 @@
 #include <bimesh/core/Progress.h>
 #include <bimesh/mesh/SurfaceMesh.h>
 
+#include <functional>
+
 namespace bimesh {
 
 class TriangleBvh;
@@ -49,10 +51,16 @@ struct IsotropicOptions {
   double targetEdge = 1.0;
   int iterations = 5;
   double featureAngle = 180.0;  // edges sharper than this are creases and are kept (180: none)
+  // Border edges are never split, so a patch remeshed on its own still fits the hole it came
+  // from (border vertices never move or collapse anyway).
+  bool keepBoundary = false;
+  // Target edge length at a point, for graded meshes; empty: targetEdge everywhere.
+  std::function<double(const Vec3&)> sizing;
 };
 
-// Botsch-Kobbelt isotropic remeshing to a target edge length: split long edges, collapse short
-// ones, flip towards valence 6, relax tangentially and project onto the reference. Creases
+// Botsch-Kobbelt isotropic remeshing to a target edge length (or sizing field): split long
+// edges, collapse short ones, flip towards valence 6, relax tangentially and project onto the
+// reference. Creases
 // (edges sharper than the feature angle) are kept: no flips across them, collapses only along
 // them, crease vertices slide along their line and crease corners stay.
 void remeshIsotropic(SurfaceMesh& mesh, const IsotropicOptions& options, const ShapeConstraint& shape,

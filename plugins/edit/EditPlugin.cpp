@@ -1,0 +1,8 @@
+#include "EditPlugin.h"
+
+#include "EditStages.h"
+
+std::vector<bimesh::StagePtr> EditPlugin::stages() const {
+  using namespace bimesh::edit;
+  return {fillHolesStage(), orientStage(), repairStage()};
+}
