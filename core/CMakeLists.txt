@@ -29,9 +29,11 @@ add_library(bimesh_core SHARED
   src/edit/SurfaceEditing.cpp
   src/edit/Soup.cpp
   src/edit/FaceList.cpp
+  src/edit/DeleteFaces.cpp
   src/edit/FillHoles.cpp
   src/edit/Orient.cpp
   src/edit/Repair.cpp
+  src/edit/Measure.cpp
   src/tet/Octree.cpp
   src/tet/BccLattice.cpp
   src/tet/MarchingTets.cpp

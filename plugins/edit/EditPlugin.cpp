@@ -4,5 +4,5 @@
 
 std::vector<bimesh::StagePtr> EditPlugin::stages() const {
   using namespace bimesh::edit;
-  return {fillHolesStage(), orientStage(), repairStage()};
+  return {deleteFacesStage(), fillHolesStage(), orientStage(), repairStage(), measureStage()};
 }

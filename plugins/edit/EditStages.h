@@ -15,9 +15,11 @@ namespace bimesh::edit {
 
 inline constexpr const char* kTranslationContext = "bimesh.edit";
 
+StagePtr deleteFacesStage();
 StagePtr fillHolesStage();
 StagePtr orientStage();
 StagePtr repairStage();
+StagePtr measureStage();
 
 // The optional face selection: the "selection" input (what the GUI picked), the "faces"
 // parameter (ids typed in) and the "faces_file" parameter (a list the GUI or a user saved).
