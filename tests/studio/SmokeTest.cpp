@@ -77,7 +77,7 @@ FrameStats analyze(const QImage& img) {
 }
 
 QImage settledFrame(MainWindow& window) {
-  QTest::qWaitFor([&] { return !window.viewport()->isBusy(); }, 60000);
+  if (!QTest::qWaitFor([&] { return !window.viewport()->isBusy(); }, 60000)) qWarning("the viewport is still busy after 60 s");
   QTest::qWait(300);
   window.viewport()->grabFrame(10000);  // the first frame after new geometry may predate it
   return window.viewport()->grabFrame(10000);

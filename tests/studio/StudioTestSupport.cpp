@@ -47,7 +47,8 @@ ModelId openAndWait(Studio& studio, const QString& path) {
   auto c1 = QObject::connect(&studio, &Studio::fileOpened, [&](ModelId m, const QString&) { id = m; });
   auto c2 = QObject::connect(&studio, &Studio::openFailed, [&](const QString&, const QString&) { failed = true; });
   studio.openFiles({path});
-  QTest::qWaitFor([&] { return id != 0 || failed; }, 30000);
+  // A timeout leaves id at 0, which the callers check.
+  (void)QTest::qWaitFor([&] { return id != 0 || failed; }, 30000);
   QObject::disconnect(c1);
   QObject::disconnect(c2);
   return id;
@@ -65,7 +66,8 @@ RunOutcome runAndWait(Studio& studio, const StageRequest& request, int timeoutMs
     out.result = j->result();
     done = true;
   });
-  QTest::qWaitFor([&] { return done; }, timeoutMs);
+  // A timeout leaves out.committed false, which the callers check.
+  (void)QTest::qWaitFor([&] { return done; }, timeoutMs);
   QObject::disconnect(c);
   return out;
 }
