@@ -13,6 +13,8 @@
 
 #include <tbb/global_control.h>
 
+#include <malloc.h>
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -39,8 +41,12 @@ double statusMegabytes(const std::string& field) {
   return 0;
 }
 
-// Restarts the peak-resident count at the current size, so a phase's own peak can be read.
-void resetPeakMemory() { std::ofstream("/proc/self/clear_refs") << "5"; }
+// Hands freed heap back to the system and restarts the peak-resident count at the current size,
+// so a phase's own peak can be read (otherwise it reuses what earlier phases freed, unseen).
+void resetPeakMemory() {
+  malloc_trim(0);
+  std::ofstream("/proc/self/clear_refs") << "5";
+}
 
 // A long wiggly tube tiled from `slices` contours of `points` points each: 2 * slices * points triangles.
 TriangleArrays bigTiledTube(int slices, int points) {
