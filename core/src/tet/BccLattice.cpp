@@ -1,6 +1,7 @@
 #include <bimesh/quality/Quality.h>
 #include <bimesh/tet/BccLattice.h>
 
+#include "geometry/HugePages.h"
 #include "util/KeyIndex.h"
 
 #include <tbb/parallel_for.h>
@@ -103,13 +104,10 @@ BccLattice buildBccLattice(const Octree& octree, bool boundaryFaces, const Progr
     lattice.onBoundary[i] = p.c[0] == 0 || p.c[1] == 0 || p.c[2] == 0 || p.c[0] == R || p.c[1] == R || p.c[2] == R;
   }
 
-  // Tets, leaf by leaf (in parallel; joined in leaf order).
-  std::vector<std::vector<Tet>> perLeaf(leaves.size());
-  tbb::parallel_for(std::size_t(0), leaves.size(), [&](std::size_t li) {
+  auto buildLeaf = [&](std::size_t li, std::vector<Tet>& out) {
     const Octant& o = leaves[li];
     const Cell cell = cellOf(o, depth);
     const std::int32_t cA = nodes.find(pack(cell.centre()));
-    std::vector<Tet>& out = perLeaf[li];
     auto id = [&](const IPoint& p) { return nodes.find(pack(p)); };
     auto emit = [&](std::int32_t a, std::int32_t b, std::int32_t c, std::int32_t d) {
       Tet t{a, b, c, d};
@@ -179,11 +177,23 @@ BccLattice buildBccLattice(const Octree& octree, bool boundaryFaces, const Progr
         }
       }
     }
+  };
+
+  // Tets, leaf by leaf: chunks of leaves in parallel, each into its own array, joined in leaf
+  // order (one array per chunk rather than per leaf: the allocations were a good part of the time).
+  constexpr std::size_t kLeavesPerChunk = 2048;
+  const std::size_t chunks = (leaves.size() + kLeavesPerChunk - 1) / kLeavesPerChunk;
+  std::vector<std::vector<Tet>> perChunk(chunks);
+  tbb::parallel_for(std::size_t(0), chunks, [&](std::size_t chunk) {
+    std::vector<Tet>& out = perChunk[chunk];
+    out.reserve(kLeavesPerChunk * 12);
+    const std::size_t end = std::min(leaves.size(), (chunk + 1) * kLeavesPerChunk);
+    for (std::size_t li = chunk * kLeavesPerChunk; li < end; ++li) buildLeaf(li, out);
   });
   std::size_t total = 0;
-  for (const auto& l : perLeaf) total += l.size();
-  lattice.tets.reserve(total);
-  for (auto& l : perLeaf) {
+  for (const auto& l : perChunk) total += l.size();
+  detail::reserveHuge(lattice.tets, total);
+  for (auto& l : perChunk) {
     lattice.tets.insert(lattice.tets.end(), l.begin(), l.end());
     l = {};
   }
