@@ -33,6 +33,8 @@ add_library(bimesh_core SHARED
   src/edit/FillHoles.cpp
   src/edit/Orient.cpp
   src/edit/Repair.cpp
+  src/edit/Resample.cpp
+  src/edit/Smooth.cpp
   src/edit/Measure.cpp
   src/tet/Octree.cpp
   src/tet/BccLattice.cpp

@@ -4,5 +4,6 @@
 
 std::vector<bimesh::StagePtr> EditPlugin::stages() const {
   using namespace bimesh::edit;
-  return {deleteFacesStage(), fillHolesStage(), orientStage(), repairStage(), measureStage()};
+  return {deleteFacesStage(), fillHolesStage(), orientStage(), repairStage(),
+          refineStage(),      coarsenStage(),   smoothStage(), measureStage()};
 }

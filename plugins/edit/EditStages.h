@@ -19,6 +19,9 @@ StagePtr deleteFacesStage();
 StagePtr fillHolesStage();
 StagePtr orientStage();
 StagePtr repairStage();
+StagePtr refineStage();
+StagePtr coarsenStage();
+StagePtr smoothStage();
 StagePtr measureStage();
 
 // The optional face selection: the "selection" input (what the GUI picked), the "faces"

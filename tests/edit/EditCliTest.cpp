@@ -38,7 +38,8 @@ TEST(EditCli, EveryStageIsListed) {
   const auto dir = test::scratchDir("edit-cli-stages");
   ASSERT_EQ(runCli("stages", dir / "log.txt"), 0);
   const std::string text = test::readText(dir / "log.txt");
-  for (const char* id : {"surface.delete_faces", "surface.fill_holes", "surface.orient", "surface.repair", "mesh.measure"})
+  for (const char* id : {"surface.delete_faces", "surface.fill_holes", "surface.orient", "surface.repair", "surface.refine",
+                         "surface.coarsen", "surface.smooth", "mesh.measure"})
     EXPECT_NE(text.find(id), std::string::npos) << id;
 }
 
@@ -99,4 +100,32 @@ TEST(EditCli, DeleteFillRepairOrientMeasure) {
                        " -p fairing=wavy",
                    log),
             2);
+}
+
+TEST(EditCli, RefineCoarsenSmooth) {
+  const auto dir = test::scratchDir("edit-cli-resample");
+  const auto log = dir / "log.txt";
+  writeOff(dir / "sphere.off", test::icosphere(3));
+  ASSERT_EQ(runCli("run surface.refine -i " + (dir / "sphere.off").string() + " -o " + (dir / "fine.off").string() +
+                       " -p target_edge=2%",
+                   log),
+            0)
+      << test::readText(log);
+  const SurfaceQuality fine = readQuality(dir / "fine.off");
+  EXPECT_TRUE(fine.closed && fine.manifold);
+  EXPECT_GT(fine.triangles, 1280u * 2);
+  EXPECT_GE(fine.minAngle, 30.0);
+  ASSERT_EQ(runCli("run surface.coarsen -i " + (dir / "fine.off").string() + " -o " + (dir / "coarse.off").string() +
+                       " -p target_faces=500",
+                   log),
+            0)
+      << test::readText(log);
+  const SurfaceQuality coarse = readQuality(dir / "coarse.off");
+  EXPECT_TRUE(coarse.closed && coarse.manifold);
+  EXPECT_LE(coarse.triangles, 550u);
+  ASSERT_EQ(runCli("run surface.smooth -i " + (dir / "coarse.off").string() + " -o " + (dir / "smooth.off").string(), log), 0)
+      << test::readText(log);
+  const SurfaceQuality smooth = readQuality(dir / "smooth.off");
+  EXPECT_TRUE(smooth.closed && smooth.manifold);
+  EXPECT_NEAR(smooth.volume, coarse.volume, 1e-3 * coarse.volume);
 }

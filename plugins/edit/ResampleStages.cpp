@@ -1,0 +1,167 @@
+#include "EditStages.h"
+
+#include <bimesh/core/Error.h>
+#include <bimesh/edit/Resample.h>
+#include <bimesh/geometry/SurfaceDistance.h>
+
+#include <cmath>
+
+namespace bimesh::edit {
+namespace {
+
+void addResampleMetrics(StageOutput& out, const ResampleReport& rep) {
+  out.metrics.set("faces_before", rep.facesBefore);
+  out.metrics.set("faces_after", rep.facesAfter);
+  out.metrics.set("min_angle_before", rep.minAngleBefore);
+  out.metrics.set("min_angle_after", rep.minAngleAfter);
+  for (const std::string& line : rep.log) out.info(line);
+}
+
+class RefineStage : public Stage {
+public:
+  RefineStage() {
+    info_.id = "surface.refine";
+    info_.version = "1.0.0";
+    info_.translationContext = kTranslationContext;
+    info_.title = TR("Refine surface");
+    info_.category = TR("Surface");
+    info_.help = TR("Makes the triangles smaller: isotropic remeshing to a target edge length (split, collapse, flip, "
+                    "tangential relaxation, projection onto the input; then angle repair), or Loop subdivision of the "
+                    "whole surface. Works on the whole surface (a face selection is not supported yet).");
+    info_.inputs = {{"surface", kinds(DataKind::Surface), TR("Surface"), TR("The surface to refine"), false}};
+    info_.outputs = {{"surface", kinds(DataKind::Surface), TR("Surface"), "", false}};
+    info_.params = {
+        ParamSpec::choice("method", TR("Method"), "isotropic",
+                          {{"isotropic", TR("Isotropic remeshing"), TR("To the target edge length, on the input's surface")},
+                           {"loop", TR("Loop subdivision"), TR("Each level splits every triangle in four and smooths")}}),
+        ParamSpec::length("target_edge", TR("Target edge length"), Length{0.01, true}, 1e-300)
+            .withHelp(TR("Isotropic: the edge length wanted (1% of the diagonal by default)")),
+        ParamSpec::integer("levels", TR("Subdivision levels"), 1, 1, 5).withHelp(TR("Loop: how many times to subdivide")),
+        ParamSpec::real("min_angle", TR("Smallest angle wanted"), 30.0, 0.0, 35.0)
+            .withUnit("°")
+            .withHelp(TR("Isotropic: the angle repair after remeshing aims at this; 0: no repair")),
+        ParamSpec::real("max_angle", TR("Largest angle wanted"), 120.0, 90.0, 180.0).withUnit("°").asAdvanced(),
+        ParamSpec::real("feature_angle", TR("Feature angle"), 180.0, 0.0, 180.0)
+            .withUnit("°")
+            .withHelp(TR("Edges where the surface turns more than this are kept as creases; 180: none")),
+        ParamSpec::integer("iterations", TR("Iterations"), 6, 1, 50).asAdvanced()};
+  }
+  const StageInfo& info() const override { return info_; }
+
+  StageOutput run(const StageInputs& inputs, const ParamSet& params, Progress& progress) const override {
+    auto mesh = inputs.require<SurfaceMesh>("surface");
+    RefineOptions o;
+    o.method = params.getString("method") == "loop" ? RefineOptions::Method::Loop : RefineOptions::Method::Isotropic;
+    o.targetEdge = params.getLength("target_edge");
+    o.levels = int(params.getInt("levels"));
+    o.minAngle = params.getReal("min_angle");
+    o.maxAngle = params.getReal("max_angle");
+    o.featureAngle = params.getReal("feature_angle");
+    o.iterations = int(params.getInt("iterations"));
+    if (o.method == RefineOptions::Method::Loop && double(mesh->n_faces()) * std::pow(4.0, o.levels) > 5e7)
+      throw ParamError(std::to_string(o.levels) + " Loop levels would make more than 50 million faces");
+    if (o.method == RefineOptions::Method::Isotropic) {
+      // Area over the triangle of the target edge: the faces the result will have, roughly.
+      double area = 0;
+      for (auto f : mesh->faces()) area += mesh->calc_face_area(f);
+      if (area / (0.433 * o.targetEdge * o.targetEdge) > 5e7)
+        throw ParamError("target_edge " + std::to_string(o.targetEdge) + " would make more than 50 million faces");
+    }
+    ResampleReport rep;
+    SurfaceMesh result = refineSurface(*mesh, o, progress, &rep);
+    StageOutput out;
+    addResampleMetrics(out, rep);
+    finishSurface(out, std::move(result), *mesh);
+    return out;
+  }
+
+private:
+  StageInfo info_;
+};
+
+class CoarsenStage : public Stage {
+public:
+  CoarsenStage() {
+    info_.id = "surface.coarsen";
+    info_.version = "1.0.0";
+    info_.translationContext = kTranslationContext;
+    info_.title = TR("Coarsen surface");
+    info_.category = TR("Surface");
+    info_.help = TR("Makes the triangles larger: quality-constrained decimation (OpenMesh's Decimater: quadric error "
+                    "order, bounds on the normal deviation, the aspect ratio, the distance to the input and the "
+                    "smallest angle, then angle repair on the input's surface), or isotropic remeshing to a longer "
+                    "edge. Down to a face count, or as far as the bounds allow. Works on the whole surface (a face selection "
+                    "is not supported yet).");
+    info_.inputs = {{"surface", kinds(DataKind::Surface), TR("Surface"), TR("The surface to coarsen"), false}};
+    info_.outputs = {{"surface", kinds(DataKind::Surface), TR("Surface"), "", false}};
+    info_.params = {
+        ParamSpec::choice("method", TR("Method"), "decimate",
+                          {{"decimate", TR("Decimation"), TR("Edge collapses in quadric error order, within the bounds")},
+                           {"isotropic", TR("Isotropic remeshing"), TR("To a longer edge, on the input's surface")}}),
+        ParamSpec::integer("target_faces", TR("Target faces"), 0, 0, 1000000000)
+            .withHelp(TR("Faces wanted in the result; 0: decimate as far as the bounds allow, or remesh to the target "
+                         "edge length")),
+        ParamSpec::length("target_edge", TR("Target edge length"), Length{0.0, false})
+            .withHelp(TR("Isotropic without a face count: the edge length wanted")),
+        ParamSpec::length("max_error", TR("Largest error"), Length{0.005, true})
+            .withHelp(TR("No point of the input may end farther than this from the result (0.5% of the diagonal by "
+                         "default; 0: no bound)")),
+        ParamSpec::real("min_angle", TR("Smallest angle"), 20.0, 0.0, 35.0)
+            .withUnit("°")
+            .withHelp(TR("No collapse makes an angle smaller than this (or than what is there), and angles still below "
+                         "are repaired afterwards; 0: off")),
+        ParamSpec::real("max_normal_deviation", TR("Largest normal deviation"), 45.0, 1.0, 180.0)
+            .withUnit("°")
+            .asAdvanced(),
+        ParamSpec::real("max_aspect_ratio", TR("Largest aspect ratio"), 5.0, 1.2, 1000.0)
+            .withHelp(TR("Longest edge over its height that no collapse may exceed (unless it improves a face)"))
+            .asAdvanced(),
+        ParamSpec::real("feature_angle", TR("Feature angle"), 180.0, 0.0, 180.0)
+            .withUnit("°")
+            .withHelp(TR("Edges where the surface turns more than this are kept as creases; 180: none"))
+            .asAdvanced(),
+        ParamSpec::boolean("measure", TR("Measure the error"), true)
+            .withHelp(TR("Report the Hausdorff distance between the result and the input"))
+            .asAdvanced()};
+  }
+  const StageInfo& info() const override { return info_; }
+
+  StageOutput run(const StageInputs& inputs, const ParamSet& params, Progress& progress) const override {
+    auto mesh = inputs.require<SurfaceMesh>("surface");
+    CoarsenOptions o;
+    o.method = params.getString("method") == "isotropic" ? CoarsenOptions::Method::Isotropic : CoarsenOptions::Method::Decimate;
+    o.targetFaces = std::size_t(params.getInt("target_faces"));
+    o.targetEdge = params.getLength("target_edge");
+    o.maxError = params.getLength("max_error");
+    o.minAngle = params.getReal("min_angle");
+    o.maxNormalDeviation = params.getReal("max_normal_deviation");
+    o.maxAspectRatio = params.getReal("max_aspect_ratio");
+    o.featureAngle = params.getReal("feature_angle");
+    ResampleReport rep;
+    const Progress coarsening = progress.subRange(0.0, 0.9);
+    SurfaceMesh result = coarsenSurface(*mesh, o, coarsening, &rep);
+    StageOutput out;
+    addResampleMetrics(out, rep);
+    if (params.getBool("measure")) {
+      progress.report(0.9, "measuring against the input");
+      const TriangleArrays a = toArrays(result, false), b = toArrays(*mesh, false);
+      const SurfaceDistanceResult d = surfaceDistance(a, b, 50000, 1);
+      const double diagonal = mesh->bounds().diagonal();
+      out.metrics.set("hausdorff", d.hausdorff);
+      out.metrics.set("hausdorff_percent", diagonal > 0 ? 100.0 * d.hausdorff / diagonal : 0.0);
+      out.metrics.set("mean_distance", d.mean);
+    }
+    finishSurface(out, std::move(result), *mesh);
+    return out;
+  }
+
+private:
+  StageInfo info_;
+};
+
+}  // namespace
+
+StagePtr refineStage() { return std::make_shared<RefineStage>(); }
+StagePtr coarsenStage() { return std::make_shared<CoarsenStage>(); }
+
+}  // namespace bimesh::edit
