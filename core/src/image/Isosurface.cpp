@@ -10,6 +10,7 @@
 #include <bimesh/core/Error.h>
 #include <bimesh/quality/Quality.h>
 
+#include "util/PhaseTimer.h"
 #include "util/Text.h"
 
 #include <vtkCellArray.h>
@@ -25,7 +26,6 @@
 
 #include <algorithm>
 #include <bit>
-#include <chrono>
 #include <cmath>
 #include <deque>
 #include <unordered_map>
@@ -399,12 +399,8 @@ std::optional<IndexBox> indexBoxOf(const ImageVolume& image, const BoundingBox& 
 IsosurfaceResult extractIsosurface(const ImageVolume& image, const IsosurfaceOptions& o, const Progress& progress) {
   IsosurfaceResult result;
   Metrics& metrics = result.metrics;
-  auto lapStart = std::chrono::steady_clock::now();
-  auto lap = [&](const char* phase) {
-    const auto now = std::chrono::steady_clock::now();
-    metrics.set(std::string("seconds.") + phase, std::chrono::duration<double>(now - lapStart).count());
-    lapStart = now;
-  };
+  util::PhaseTimer timer(metrics);
+  auto lap = [&](const char* phase) { timer.lap(phase); };
   if (image.voxelCount() == 0 || image.voxels.size() != image.voxelCount()) throw InputError("the image has no voxels");
   if (o.downsample < 1) throw ParamError("downsample: the factor must be at least 1");
   const bool labelMode = !o.labels.empty() || (image.isLabelImage && !o.level);

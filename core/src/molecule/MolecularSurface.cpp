@@ -2,6 +2,7 @@
 
 #include "molecule/Creases.h"
 #include "molecule/SphereUnion.h"
+#include "util/PhaseTimer.h"
 
 #include <bimesh/core/Error.h>
 #include <bimesh/geometry/TriangleBvh.h>
@@ -12,7 +13,6 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <functional>
 #include <numeric>
@@ -33,19 +33,7 @@ const char* nameOf(MolecularSurfaceKind kind) {
   return "";
 }
 
-class PhaseTimer {
-public:
-  explicit PhaseTimer(Metrics& m) : metrics_(m), start_(std::chrono::steady_clock::now()) {}
-  void lap(const std::string& phase) {
-    const auto now = std::chrono::steady_clock::now();
-    metrics_.set("seconds." + phase, std::chrono::duration<double>(now - start_).count());
-    start_ = now;
-  }
-
-private:
-  Metrics& metrics_;
-  std::chrono::steady_clock::time_point start_;
-};
+using util::PhaseTimer;
 
 // The blobby density sum_i exp(-B (d_i^2 / r_i^2 - 1)), cut off where a term drops below 1e-4.
 class GaussianDensity {

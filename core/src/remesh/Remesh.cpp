@@ -7,26 +7,15 @@
 #include <bimesh/remesh/SignedDistance.h>
 #include <bimesh/remesh/SurfaceImprove.h>
 
-#include <chrono>
+#include "util/PhaseTimer.h"
+
 #include <cmath>
 #include <numeric>
 
 namespace bimesh {
 namespace {
 
-class PhaseTimer {
-public:
-  explicit PhaseTimer(Metrics& m) : metrics_(m), start_(std::chrono::steady_clock::now()) {}
-  void lap(const std::string& phase) {
-    const auto now = std::chrono::steady_clock::now();
-    metrics_.set("seconds." + phase, std::chrono::duration<double>(now - start_).count());
-    start_ = now;
-  }
-
-private:
-  Metrics& metrics_;
-  std::chrono::steady_clock::time_point start_;
-};
+using util::PhaseTimer;
 
 // Holes of the input as read: the loops of its border edges (edges of one triangle), and the
 // length of the largest. Measured on the welded triangles, so non-manifold spots do not count.

@@ -9,6 +9,8 @@
 #include <bimesh/tet/Octree.h>
 #include <bimesh/tet/TetGenerate.h>
 
+#include "util/PhaseTimer.h"
+
 #include <chrono>
 #include <cmath>
 #include <numeric>
@@ -16,21 +18,7 @@
 namespace bimesh {
 namespace {
 
-class PhaseTimer {
-public:
-  explicit PhaseTimer(Metrics& m) : metrics_(m), start_(std::chrono::steady_clock::now()) {}
-  double lap(const std::string& phase) {
-    const auto now = std::chrono::steady_clock::now();
-    const double s = std::chrono::duration<double>(now - start_).count();
-    metrics_.set("seconds." + phase, s);
-    start_ = now;
-    return s;
-  }
-
-private:
-  Metrics& metrics_;
-  std::chrono::steady_clock::time_point start_;
-};
+using util::PhaseTimer;
 
 double meanEdge(const TriangleArrays& s) {
   double sum = 0;
