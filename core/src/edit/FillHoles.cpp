@@ -22,18 +22,6 @@ using HH = SurfaceMesh::HalfedgeHandle;
 
 constexpr double kDeg = 180.0 / M_PI;
 
-Vec3 unitNormal(const Vec3& a, const Vec3& b, const Vec3& c) {
-  const Vec3 n = (b - a).cross(c - a);
-  const double len = n.norm();
-  return len > 0 ? Vec3(n / len) : Vec3::Zero();
-}
-
-Vec3 faceNormal(const SurfaceMesh& m, FH f) {
-  auto it = m.cfv_begin(f);
-  const Vec3 a = m.position(*it), b = m.position(*++it), c = m.position(*++it);
-  return unitNormal(a, b, c);
-}
-
 // Liepa's weight of a triangulation: its worst dihedral angle (as 1 - cos), then its area.
 struct Weight {
   double angle = std::numeric_limits<double>::infinity();
@@ -56,7 +44,7 @@ std::vector<std::array<int, 3>> minimumWeightTriangulation(const SurfaceMesh& me
   std::vector<Vec3> p(n), outside(n);  // points, and the normal of the surface face at border edge i
   for (int i = 0; i < n; ++i) {
     p[i] = mesh.position(loop.vertices[i]);
-    outside[i] = faceNormal(mesh, mesh.face_handle(mesh.opposite_halfedge_handle(loop.border[i])));
+    outside[i] = mesh.unitNormal(mesh.face_handle(mesh.opposite_halfedge_handle(loop.border[i])));
   }
   // Loop vertices the surface already joins: such an edge inside the patch would be held thrice.
   std::vector<int> position(mesh.n_vertices(), -1);
@@ -74,7 +62,7 @@ std::vector<std::array<int, 3>> minimumWeightTriangulation(const SurfaceMesh& me
   for (int i = 0; i + 1 < n; ++i) W[at(i, i + 1)] = {0, 0};
   auto normalOf = [&](int i, int j) {  // the normal of the triangle on edge (i, j) inside [i, j]
     const int m = split[at(i, j)];
-    return unitNormal(p[i], p[m], p[j]);
+    return unitTriangleNormal(p[i], p[m], p[j]);
   };
   for (int span = 2; span < n; ++span) {
     progress.throwIfCancelled();
@@ -163,8 +151,8 @@ bool relaxEdge(SurfaceMesh& patch, SurfaceMesh::EdgeHandle e) {
     return std::atan2(u.cross(v).norm(), u.dot(v));
   };
   if (angle(c, a, b) + angle(d, b, a) <= M_PI + 1e-9) return false;
-  const Vec3 before = unitNormal(a, b, c) + unitNormal(b, a, d);
-  if (unitNormal(c, d, b).dot(before) <= 0 || unitNormal(d, c, a).dot(before) <= 0) return false;
+  const Vec3 before = unitTriangleNormal(a, b, c) + unitTriangleNormal(b, a, d);
+  if (unitTriangleNormal(c, d, b).dot(before) <= 0 || unitTriangleNormal(d, c, a).dot(before) <= 0) return false;
   patch.flip(e);
   return true;
 }
@@ -281,7 +269,7 @@ bool rimIsCrease(const SurfaceMesh& mesh, const HoleLoop& loop, const SurfaceMes
   patchNormal.normalize();
   double sum = 0;
   for (HH h : loop.border)
-    sum += std::acos(std::clamp(faceNormal(mesh, mesh.face_handle(mesh.opposite_halfedge_handle(h))).dot(patchNormal), -1.0, 1.0));
+    sum += std::acos(std::clamp(mesh.unitNormal(mesh.face_handle(mesh.opposite_halfedge_handle(h))).dot(patchNormal), -1.0, 1.0));
   return sum / double(loop.border.size()) * kDeg > creaseAngle;
 }
 

@@ -100,6 +100,12 @@ Orientation orientConsistently(const std::vector<Triangle>& F, const std::vector
 
 }  // namespace
 
+Vec3 SurfaceMesh::unitNormal(FaceHandle f) const {
+  auto it = cfv_begin(f);
+  const Vec3 a = position(*it), b = position(*++it), c = position(*++it);
+  return unitTriangleNormal(a, b, c);
+}
+
 SurfaceMesh buildSurfaceMesh(const TriangleArrays& arrays, SurfaceBuildReport* report) {
   SurfaceMesh mesh;
   buildSurfaceMesh(arrays, mesh, report);

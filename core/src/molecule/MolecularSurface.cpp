@@ -3,6 +3,7 @@
 #include "molecule/Creases.h"
 #include "molecule/SphereUnion.h"
 #include "util/PhaseTimer.h"
+#include "util/UnionFind.h"
 
 #include <bimesh/core/Error.h>
 #include <bimesh/geometry/TriangleBvh.h>
@@ -134,16 +135,12 @@ ScalarGrid makeGrid(const std::vector<Sphere>& spheres, double margin, double h)
 // returns how many were dropped. Points are kept (unused ones are harmless to the mesh builder).
 template <class Keep>
 std::size_t keepComponents(TriangleArrays& a, Keep&& keep) {
-  std::vector<std::int32_t> parent(a.points.size());
-  std::iota(parent.begin(), parent.end(), 0);
-  auto find = [&](std::int32_t x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  };
+  util::UnionFind parts(a.points.size());
   for (const Triangle& t : a.triangles) {
-    parent[find(t[1])] = find(t[0]);
-    parent[find(t[2])] = find(t[0]);
+    parts.unite(std::uint32_t(t[0]), std::uint32_t(t[1]));
+    parts.unite(std::uint32_t(t[0]), std::uint32_t(t[2]));
   }
+  auto find = [&](std::int32_t x) { return std::int32_t(parts.find(std::uint32_t(x))); };
   std::vector<double> volume(a.points.size(), 0.0);
   for (const Triangle& t : a.triangles)
     volume[find(t[0])] += a.points[t[0]].dot(a.points[t[1]].cross(a.points[t[2]])) / 6;

@@ -8,9 +8,9 @@
 #include <bimesh/remesh/SurfaceImprove.h>
 
 #include "util/PhaseTimer.h"
+#include "util/UnionFind.h"
 
 #include <cmath>
-#include <numeric>
 
 namespace bimesh {
 namespace {
@@ -24,18 +24,14 @@ std::pair<std::size_t, std::size_t> holesOf(const TriangleArrays& a) {
   for (const Triangle& t : a.triangles)
     for (int k = 0; k < 3; ++k) edges.emplace_back(std::min(t[k], t[(k + 1) % 3]), std::max(t[k], t[(k + 1) % 3]));
   std::sort(edges.begin(), edges.end());
-  std::vector<std::int32_t> parent(a.points.size());
-  std::iota(parent.begin(), parent.end(), 0);
-  auto find = [&](std::int32_t x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  };
+  util::UnionFind loopsOf(a.points.size());
+  auto find = [&](std::int32_t x) { return std::int32_t(loopsOf.find(std::uint32_t(x))); };
   std::vector<std::int32_t> onBorder;
   for (std::size_t i = 0; i < edges.size();) {
     std::size_t j = i;
     while (j < edges.size() && edges[j] == edges[i]) ++j;
     if (j - i == 1) {
-      parent[find(edges[i].first)] = find(edges[i].second);
+      loopsOf.unite(std::uint32_t(edges[i].first), std::uint32_t(edges[i].second));
       onBorder.push_back(edges[i].first);
       onBorder.push_back(edges[i].second);
     }
@@ -56,16 +52,12 @@ std::pair<std::size_t, std::size_t> holesOf(const TriangleArrays& a) {
 
 // Connected parts of a triangle soup: a label per triangle, and the number of parts.
 std::pair<std::vector<std::int32_t>, std::int32_t> componentsOf(const TriangleArrays& a) {
-  std::vector<std::int32_t> parent(a.points.size());
-  std::iota(parent.begin(), parent.end(), 0);
-  auto find = [&](std::int32_t x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  };
+  util::UnionFind parts(a.points.size());
   for (const Triangle& t : a.triangles) {
-    parent[find(t[1])] = find(t[0]);
-    parent[find(t[2])] = find(t[0]);
+    parts.unite(std::uint32_t(t[0]), std::uint32_t(t[1]));
+    parts.unite(std::uint32_t(t[0]), std::uint32_t(t[2]));
   }
+  auto find = [&](std::int32_t x) { return std::int32_t(parts.find(std::uint32_t(x))); };
   std::vector<std::int32_t> label(a.points.size(), -1), faceLabel(a.triangles.size());
   std::int32_t count = 0;
   for (std::size_t f = 0; f < a.triangles.size(); ++f) {

@@ -22,18 +22,6 @@ double minAngleOf(const Vec3& a, const Vec3& b, const Vec3& c) {
   return std::min({t[0], t[1], t[2]});
 }
 
-Vec3 normalOf(const Vec3& a, const Vec3& b, const Vec3& c) {
-  const Vec3 n = (b - a).cross(c - a);
-  const double len = n.norm();
-  return len > 0 ? Vec3(n / len) : Vec3::Zero();
-}
-
-Vec3 faceNormal(const SurfaceMesh& m, FH f) {
-  auto it = m.cfv_begin(f);
-  const Vec3 a = m.position(*it), b = m.position(*++it), c = m.position(*++it);
-  return normalOf(a, b, c);
-}
-
 std::array<VH, 3> faceVertices(const SurfaceMesh& m, FH f) {
   auto it = m.cfv_begin(f);
   std::array<VH, 3> v;
@@ -67,7 +55,7 @@ Vec3 edgeNormal(const SurfaceMesh& m, EH e) {
   Vec3 n = Vec3::Zero();
   for (int side = 0; side < 2; ++side) {
     const FH f = m.face_handle(m.halfedge_handle(e, side));
-    if (f.is_valid()) n += faceNormal(m, f);
+    if (f.is_valid()) n += m.unitNormal(f);
   }
   const double len = n.norm();
   return len > 0 ? Vec3(n / len) : n;
@@ -86,7 +74,7 @@ public:
     if (hit.triangle < 0 || normal.isZero() || !c_.referenceMesh) return hit.point;
     const auto& P = c_.referenceMesh->points;
     const auto& T = c_.referenceMesh->triangles;
-    auto facing = [&](std::int32_t t) { return normalOf(P[T[t][0]], P[T[t][1]], P[T[t][2]]).dot(normal) > 0.3; };
+    auto facing = [&](std::int32_t t) { return unitTriangleNormal(P[T[t][0]], P[T[t][1]], P[T[t][2]]).dot(normal) > 0.3; };
     if (facing(hit.triangle)) return hit.point;
     const double r = 2.0 * std::sqrt(hit.distanceSquared) + 1e-12;
     BoundingBox box;
@@ -156,7 +144,7 @@ bool fanStaysValid(const SurfaceMesh& m, VH v, const Vec3& q, const Vec3& fanNor
     const double a = (g22 * r1 - g12 * r2) / det, b = (g11 * r2 - g12 * r1) / det;
     if (a <= 0 || b <= 0) return false;
     // Face (q, r[i], r[i+1]) must face the same way as the fan.
-    if (normalOf(q, vi, m.position(r[(i + 1) % n])).dot(fanNormal) <= 0.1) return false;
+    if (unitTriangleNormal(q, vi, m.position(r[(i + 1) % n])).dot(fanNormal) <= 0.1) return false;
   }
   return true;
 }
@@ -267,8 +255,8 @@ public:
         sharp_[e.idx()] = 1;
         continue;
       }
-      const Vec3 a = faceNormal(m, m.face_handle(m.halfedge_handle(e, 0)));
-      const Vec3 b = faceNormal(m, m.face_handle(m.halfedge_handle(e, 1)));
+      const Vec3 a = m.unitNormal(m.face_handle(m.halfedge_handle(e, 0)));
+      const Vec3 b = m.unitNormal(m.face_handle(m.halfedge_handle(e, 1)));
       sharp_[e.idx()] = a.dot(b) < cosAngle_;
     }
   }
@@ -318,9 +306,9 @@ bool tryFlip(SurfaceMesh& m, EH e, double maxDihedral, const Score& score) {
   EdgeFlipCheck g;
   if (!flipGeometry(m, e, g) || !m.is_flip_ok(e)) return false;
   const Vec3 a = m.position(g.a), b = m.position(g.b), c = m.position(g.c), d = m.position(g.d);
-  const Vec3 n1 = normalOf(a, b, c), n2 = normalOf(b, a, d);
+  const Vec3 n1 = unitTriangleNormal(a, b, c), n2 = unitTriangleNormal(b, a, d);
   if (n1.dot(n2) < std::cos(maxDihedral / kDeg)) return false;  // a crease: flipping moves the surface
-  const Vec3 m1 = normalOf(c, d, b), m2 = normalOf(d, c, a);  // the new faces (c d b) and (d c a)
+  const Vec3 m1 = unitTriangleNormal(c, d, b), m2 = unitTriangleNormal(d, c, a);  // the new faces (c d b) and (d c a)
   const Vec3 avg = (n1 + n2).normalized();
   if (m1.dot(avg) < 0.5 || m2.dot(avg) < 0.5) return false;
   const double before = std::min(score(a, b, c), score(b, a, d));
@@ -359,8 +347,8 @@ bool tryCollapse(SurfaceMesh& m, HH h, const Creases& creases, const Score& scor
     auto fv = faceVertices(m, f);
     Vec3 p[3];
     for (int k = 0; k < 3; ++k) p[k] = fv[k] == from ? target : m.position(fv[k]);
-    const Vec3 fn = normalOf(p[0], p[1], p[2]);
-    if (fn.dot(faceNormal(m, f)) < 0.5) return false;
+    const Vec3 fn = unitTriangleNormal(p[0], p[1], p[2]);
+    if (fn.dot(m.unitNormal(f)) < 0.5) return false;
     worst = std::min(worst, score(p[0], p[1], p[2]));
   }
   if (!accept(worst)) return false;
@@ -491,7 +479,7 @@ void remeshIsotropic(SurfaceMesh& mesh, const IsotropicOptions& options, const S
       const int after = dev(va - 1) + dev(vb - 1) + dev(vc + 1) + dev(vd + 1);
       if (after >= before) continue;
       const Vec3 a = mesh.position(g.a), b = mesh.position(g.b), c = mesh.position(g.c), d = mesh.position(g.d);
-      if (normalOf(a, b, c).dot(normalOf(b, a, d)) < std::cos(20.0 / kDeg)) continue;
+      if (unitTriangleNormal(a, b, c).dot(unitTriangleNormal(b, a, d)) < std::cos(20.0 / kDeg)) continue;
       const double oldMin = std::min(minAngleOf(a, b, c), minAngleOf(b, a, d));
       const double newMin = std::min(minAngleOf(c, d, b), minAngleOf(d, c, a));
       if (newMin < std::min(oldMin, 30.0)) continue;

@@ -29,4 +29,11 @@ struct BoundingBox {
   double diagonal() const { return empty() ? 0.0 : (max - min).norm(); }
 };
 
+// The unit normal of triangle (a, b, c), counter-clockwise seen from its front; zero when flat.
+inline Vec3 unitTriangleNormal(const Vec3& a, const Vec3& b, const Vec3& c) {
+  const Vec3 n = (b - a).cross(c - a);
+  const double len = n.norm();
+  return len > 0 ? Vec3(n / len) : Vec3::Zero();
+}
+
 }  // namespace bimesh

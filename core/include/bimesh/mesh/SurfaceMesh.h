@@ -45,6 +45,7 @@ public:
   static Vec3 toVec(const Point& p) { return Vec3(p[0], p[1], p[2]); }
   static Point toPoint(const Vec3& v) { return Point(v.x(), v.y(), v.z()); }
   Vec3 position(VertexHandle v) const { return toVec(point(v)); }
+  Vec3 unitNormal(FaceHandle f) const;  // from the positions (not a stored normal property)
 
   BoundingBox bounds() const;
 };
