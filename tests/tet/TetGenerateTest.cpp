@@ -92,7 +92,9 @@ TEST(BccLattice, IsConformingAndFillsTheCube) {
           const std::int64_t x = leaf.x + dx, y = leaf.y + dy, z = leaf.z + dz;
           if ((!dx && !dy && !dz) || x < 0 || y < 0 || z < 0 || x >= n || y >= n || z >= n) continue;
           const Octant* other = tree.leafCovering({leaf.level, std::uint32_t(x), std::uint32_t(y), std::uint32_t(z)});
-          if (other) ASSERT_GE(int(other->level) + 1, int(leaf.level));
+          if (other) {
+            ASSERT_GE(int(other->level) + 1, int(leaf.level));
+          }
         }
   }
   const BccLattice lattice = buildBccLattice(tree, true);

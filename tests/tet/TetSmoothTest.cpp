@@ -80,7 +80,9 @@ TEST(TetSmooth, BoundaryOdtKeepsTheVolumeOfASphere) {
   EXPECT_GT(r.metrics.number("odt.moves"), 100);
   EXPECT_LE(std::abs(volume(r.mesh) / volume(m) - 1.0), 1e-3);
   for (std::size_t v = 0; v < m.points.size(); ++v)  // boundary vertices stay on the surface
-    if ((r.mesh.points[v] - m.points[v]).norm() > 0) EXPECT_NEAR(r.mesh.points[v].norm(), 1.0, 0.02);
+    if ((r.mesh.points[v] - m.points[v]).norm() > 0) {
+      EXPECT_NEAR(r.mesh.points[v].norm(), 1.0, 0.02);
+    }
 }
 
 TEST(TetSmooth, ImprovementReachesTheTargetsOnAGeneratedMesh) {
