@@ -13,6 +13,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <memory>
 #include <numeric>
 
 namespace bimesh {
@@ -284,15 +285,15 @@ TetGenerateResult generateTets(const SurfaceMesh& input, const TetGenerateOption
 
   // Signed distances at the nodes (positive inside the structure).
   progress.report(0.25, "signed distances");
-  const SignedDistanceField distance(surface);
+  // Held only while distances are needed: its trees are a good share of the peak memory.
+  auto distance = std::make_unique<const SignedDistanceField>(surface);
   const Progress distanceProgress = progress.subRange(0.25, 0.55);
   std::vector<double> sd;
-  distance.evaluate(lattice.points, sd, &distanceProgress);
+  distance->evaluate(lattice.points, sd, &distanceProgress);
   timer.lap("distance");
 
   std::vector<Vec3> points = std::move(lattice.points);
   std::vector<Tet> tets = std::move(lattice.tets);
-  std::vector<char> structureFlag(points.size(), 0);
   CutOptions cut;
   cut.delta = o.delta;
   std::size_t snapped = 0, steiner = 0;
@@ -318,15 +319,17 @@ TetGenerateResult generateTets(const SurfaceMesh& input, const TetGenerateOption
       }
     }
     std::vector<double> sdFresh;
-    distance.evaluate(fresh, sdFresh);
+    distance->evaluate(fresh, sdFresh);
     for (std::size_t k = 0; k < fresh.size(); ++k) sdBall[freshIndex[k]] = sdFresh[k];
     points = std::move(ball.points);
     tets = std::move(ball.tets);
     sd = std::move(sdBall);
   }
   // The structure: keep its inside, its outside, or both as two regions.
+  distance.reset();
   std::vector<double> values(points.size());
   for (std::size_t i = 0; i < points.size(); ++i) values[i] = o.domain == Domain::Outside ? -sd[i] : sd[i];
+  sd = {};
   cut.keepNegative = o.domain == Domain::Both;
   cut.positiveRegion = o.domain == Domain::Outside ? kRegionOutside : kRegionInside;
   cut.negativeRegion = kRegionOutside;
@@ -346,6 +349,8 @@ TetGenerateResult generateTets(const SurfaceMesh& input, const TetGenerateOption
                        std::to_string(rootSize / double(1 << depth)) + "); raise max_depth");
   points = {};
   tets = {};
+  values = {};
+  rep.inputPoint = {};
 
   // Markers, then the restricted smoothing of the structure's surface.
   std::vector<char> onStructure(mesh.points.size(), 0);
