@@ -11,6 +11,7 @@
 #include <bimesh/quality/Quality.h>
 #include <bimesh/remesh/Remesh.h>
 #include <bimesh/tet/BccLattice.h>
+#include <bimesh/tet/MarchingTets.h>
 #include <bimesh/tet/Octree.h>
 #include <bimesh/tet/TetGenerate.h>
 
@@ -176,6 +177,34 @@ TEST(TetGenerate, BothSidesConformAtTheInterface) {
   for (auto marker : r.mesh.faceMarkers) structureFaces += marker == kMarkerStructureSurface;
   EXPECT_EQ(interface, structureFaces);
   EXPECT_GT(interface, 100u);
+  // Together the two sides fill the box without a gap: the only boundary is the box, one sphere.
+  TriangleArrays outer{r.mesh.points, {}};
+  for (const TetFace& f : boundaryFaces(r.mesh)) outer.triangles.push_back({f[0], f[1], f[2]});
+  const SurfaceQuality q = analyzeSurface(outer.points, outer.triangles);
+  EXPECT_TRUE(q.closed && q.manifold);
+  EXPECT_EQ(q.components, 1u);
+  EXPECT_EQ(q.euler, 2);
+}
+
+// A tet whose four nodes all snapped onto the surface lies on it: it must go to one side (the
+// positive one), or a two-sided mesh keeps a tet-shaped void there (seen on the t-tubule).
+TEST(MarchingTets, ATetWithAllNodesOnTheSurfaceIsKeptOnce) {
+  const std::vector<Vec3> points = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0, 0, 1), Vec3(1, 1, 1)};
+  const std::vector<Tet> tets = {{0, 1, 2, 3}, {1, 2, 3, 4}};
+  for (bool twoSided : {false, true}) {
+    SCOPED_TRACE(twoSided ? "both sides" : "positive side");
+    std::vector<double> values = {0, 0, 0, 0, -1};  // the first tet on the surface, the second outside
+    CutOptions o;
+    o.delta = 0;
+    o.keepNegative = twoSided;
+    const TetMesh m = cutTets(points, tets, values, o);
+    ASSERT_EQ(m.tets.size(), twoSided ? 2u : 1u);
+    EXPECT_EQ(m.regions[0], kRegionInside);
+    if (twoSided) {
+      EXPECT_EQ(m.regions[1], kRegionOutside);
+    }
+    EXPECT_NEAR(totalVolume(m), twoSided ? 1.0 / 6 + 1.0 / 3 : 1.0 / 6, 1e-12);
+  }
 }
 
 TEST(TetGenerate, DihedralBoundsHoldOverManyShapesAndOffsets) {

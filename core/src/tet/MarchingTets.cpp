@@ -81,7 +81,9 @@ public:
       neg += s[i] < 0;
     }
     if (neg == 0) {
-      if (pos > 0) push(t, o.positiveRegion, out);
+      // All four nodes snapped onto the surface (pos == 0) is rare but happens; such a tet lies
+      // on the surface and must go to one side, or the two sides would leave a tet-shaped void.
+      push(t, o.positiveRegion, out);
       return;
     }
     if (pos == 0) {
