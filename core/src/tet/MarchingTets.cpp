@@ -81,8 +81,9 @@ public:
       neg += s[i] < 0;
     }
     if (neg == 0) {
-      // All four nodes snapped onto the surface (pos == 0) is rare but happens; such a tet lies
-      // on the surface and must go to one side, or the two sides would leave a tet-shaped void.
+      // Nothing on the negative side: the positive side's. That includes the rare tet with all
+      // four nodes snapped onto the surface (pos == 0): it must go to one side, or the two
+      // sides of a two-sided mesh would leave a tet-shaped void between them.
       push(t, o.positiveRegion, out);
       return;
     }
