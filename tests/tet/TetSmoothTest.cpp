@@ -11,7 +11,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
+#include <map>
 #include <random>
 
 using namespace bimesh;
@@ -96,8 +98,19 @@ TEST(TetSmooth, ImprovementReachesTheTargetsOnAGeneratedMesh) {
   EXPECT_EQ(q.inverted, 0u);
   EXPECT_EQ(q.facesSharedByMoreThanTwo, 0u);
   EXPECT_LE(std::abs(volume(r.mesh) / volume(m) - 1.0), 1e-3);
-  // Regions and markers survive the flips: the boundary is the same set of faces.
-  EXPECT_EQ(r.mesh.faces, m.faces);
+  // Boundary 2-2 flips change boundary faces: the face list is still exactly the boundary, and
+  // each marker keeps its number of faces.
+  auto sortedFaces = [](std::vector<TetFace> faces) {
+    for (TetFace& f : faces) std::sort(f.begin(), f.end());
+    std::sort(faces.begin(), faces.end());
+    return faces;
+  };
+  EXPECT_EQ(sortedFaces(r.mesh.faces), sortedFaces(boundaryFaces(r.mesh)));
+  EXPECT_GT(r.metrics.number("improve.boundary_flips"), 0);
+  std::map<std::int32_t, std::size_t> before, after;
+  for (auto marker : m.faceMarkers) ++before[marker];
+  for (auto marker : r.mesh.faceMarkers) ++after[marker];
+  EXPECT_EQ(after, before);
   std::cout << "improved sphere: [" << q.minDihedral << "°, " << q.maxDihedral << "°], 1st percentile "
             << q.p01MinDihedral << "°\n";
 }

@@ -55,6 +55,8 @@ std::uint64_t edgeKey(std::int32_t a, std::int32_t b) {
 }
 
 // The mesh being improved: tets that can be added and removed, with vertex -> tet lists.
+struct Boundary;
+
 class WorkMesh {
 public:
   explicit WorkMesh(const TetMesh& m) : points(m.points), tets(m.tets), regions(m.regions), alive(m.tets.size(), 1) {
@@ -96,19 +98,7 @@ public:
     }
     return out;
   }
-  TetMesh toMesh(const TetMesh& original) const {
-    TetMesh m;
-    m.points = points;
-    m.faces = original.faces;
-    m.faceMarkers = original.faceMarkers;
-    for (std::size_t t = 0; t < tets.size(); ++t) {
-      if (!alive[t]) continue;
-      m.tets.push_back(tets[t]);
-      m.regions.push_back(regions[t]);
-    }
-    if (original.regions.empty()) m.regions.clear();
-    return m;
-  }
+  TetMesh toMesh(const TetMesh& original, const Boundary& boundary) const;
 };
 
 enum class VertexKind : std::uint8_t { Inner, Surface, Crease, Corner };
@@ -136,7 +126,39 @@ struct Boundary {
   std::vector<double> maxSlide;
   std::unordered_map<std::uint64_t, char> faceSet;  // boundary and interface faces
   std::unordered_map<std::uint64_t, char> edgeSet;  // their edges
+  // Boundary faces changed by the improvement's 2-2 flips: the input's faces that are gone, and
+  // the new ones with their markers (a new face flipped away again is simply dropped).
+  std::unordered_map<std::uint64_t, char> removedInputFaces;
+  std::unordered_map<std::uint64_t, std::pair<TetFace, std::int32_t>> addedFaces;
+  std::unordered_map<std::uint64_t, std::int32_t> faceIndex;  // boundary face key -> index in faces
+  bool facesListed = false;  // the input lists every boundary face with a marker: they may change
 };
+
+TetMesh WorkMesh::toMesh(const TetMesh& original, const Boundary& boundary) const {
+  TetMesh m;
+  m.points = points;
+  for (std::size_t f = 0; f < original.faces.size(); ++f) {
+    const TetFace& t = original.faces[f];
+    if (boundary.removedInputFaces.count(faceKey(t[0], t[1], t[2]))) continue;
+    m.faces.push_back(t);
+    if (f < original.faceMarkers.size()) m.faceMarkers.push_back(original.faceMarkers[f]);
+  }
+  std::vector<std::uint64_t> added;
+  for (const auto& entry : boundary.addedFaces) added.push_back(entry.first);
+  std::sort(added.begin(), added.end());  // the same output on every run
+  for (std::uint64_t key : added) {
+    const auto& [face, marker] = boundary.addedFaces.at(key);
+    m.faces.push_back(face);
+    m.faceMarkers.push_back(marker);
+  }
+  for (std::size_t t = 0; t < tets.size(); ++t) {
+    if (!alive[t]) continue;
+    m.tets.push_back(tets[t]);
+    m.regions.push_back(regions[t]);
+  }
+  if (original.regions.empty()) m.regions.clear();
+  return m;
+}
 
 Boundary findBoundary(const TetMesh& m, double featureAngle) {
   Boundary b;
@@ -155,6 +177,7 @@ Boundary findBoundary(const TetMesh& m, double featureAngle) {
       const auto it = givenMarkers.find(faceKey(f[0], f[1], f[2]));
       b.markers.push_back(it != givenMarkers.end() ? it->second : (o >= 0 ? kMarkerStructureSurface : kMarkerStructureSurface));
       b.faceSet[faceKey(f[0], f[1], f[2])] = 1;
+      b.faceIndex[faceKey(f[0], f[1], f[2])] = std::int32_t(b.faces.size() - 1);
     }
   b.kind.assign(m.points.size(), VertexKind::Inner);
   b.fan.resize(m.points.size());
@@ -376,6 +399,8 @@ Vec3 closestOnTriangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& 
 
 // Boundary triangles at or above this smallest angle may get worse down to it.
 constexpr double kBoundaryAngleFloor = 30.0;
+// Two boundary faces whose normals differ by less than this may trade their shared edge.
+constexpr double kBoundaryFlipAngle = 10.0;
 
 class Smoother {
 public:
@@ -609,9 +634,9 @@ struct Scorer {
 
 class Improver {
 public:
-  Improver(WorkMesh& w, const Boundary& b, const Smoother& smoother, const Scorer& score)
+  Improver(WorkMesh& w, Boundary& b, const Smoother& smoother, const Scorer& score)
       : w_(w), b_(b), smoother_(smoother), score_(score) {}
-  std::size_t flips = 0, removals = 0, moves = 0;
+  std::size_t flips = 0, removals = 0, moves = 0, boundaryFlips = 0;
 
   // Works on tet t; true if something changed.
   bool work(std::int32_t t) {
@@ -626,6 +651,8 @@ public:
       const auto& f = kTetFaceVertices[i];
       if (flip23(t, k[f[0]], k[f[1]], k[f[2]], worst)) return true;
     }
+    for (const auto& e : std::array<std::array<int, 2>, 6>{{{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}}})
+      if (flipBoundaryEdge(k[e[0]], k[e[1]])) return true;
     bool moved = false;
     for (auto v : k) moved |= optimiseVertex(v);
     return moved;
@@ -633,6 +660,94 @@ public:
 
 private:
   bool interiorEdge(std::int32_t a, std::int32_t b) const { return !b_.edgeSet.count(edgeKey(a, b)); }
+
+  // Where a boundary edge (a, b) has only two tets, (a b c x) and (a b x d) under the boundary
+  // faces (a b c) and (a b d): the 2-2 flip to the edge (c, d), when those faces are nearly flat
+  // together (the boundary hardly moves), carry one marker, and the new tets are better.
+  bool flipBoundaryEdge(std::int32_t a, std::int32_t b) {
+    if (!b_.facesListed || interiorEdge(a, b)) return false;
+    const std::vector<std::int32_t> ring = w_.holding({a, b});
+    if (ring.size() != 2 || w_.regions[ring[0]] != w_.regions[ring[1]]) return false;
+    auto others = [&](std::int32_t t) {
+      std::array<std::int32_t, 2> o{-1, -1};
+      int n = 0;
+      for (auto v : w_.tets[t])
+        if (v != a && v != b) o[n++] = v;
+      return o;
+    };
+    const auto o0 = others(ring[0]), o1 = others(ring[1]);
+    // The apex x is the vertex both tets share besides a and b.
+    std::int32_t x = -1, c = -1, d = -1;
+    for (auto u : o0)
+      for (auto v : o1)
+        if (u == v) x = u;
+    if (x < 0) return false;
+    c = o0[0] == x ? o0[1] : o0[0];
+    d = o1[0] == x ? o1[1] : o1[0];
+    if (c == d || !w_.holding({c, d}).empty()) return false;
+    const auto f1 = b_.faceIndex.find(faceKey(a, b, c)), f2 = b_.faceIndex.find(faceKey(a, b, d));
+    if (f1 == b_.faceIndex.end() || f2 == b_.faceIndex.end()) return false;
+    if (b_.markers[f1->second] != b_.markers[f2->second]) return false;
+    const Vec3 &pa = w_.points[a], &pb = w_.points[b], &pc = w_.points[c], &pd = w_.points[d];
+    // (a b c) and (a d b) are oriented alike; so are the new (a d c) and (b c d).
+    const Vec3 n1 = (pb - pa).cross(pc - pa).normalized(), n2 = (pd - pa).cross(pb - pa).normalized();
+    if (!(n1.dot(n2) > std::cos(kBoundaryFlipAngle / kDeg))) return false;
+    const double old = std::min(score_.tet(w_, w_.tets[ring[0]]), score_.tet(w_, w_.tets[ring[1]]));
+    std::array<Tet, 2> news = {Tet{a, c, d, x}, Tet{b, c, d, x}};
+    for (Tet& k : news)
+      if (signedVolume(w_.points[k[0]], w_.points[k[1]], w_.points[k[2]], w_.points[k[3]]) < 0) std::swap(k[2], k[3]);
+    const double worst = std::min(score_.tet(w_, news[0]), score_.tet(w_, news[1]));
+    if (!(worst > old + 1e-9) || worst <= 0) return false;
+    // The new boundary faces must not fold: they face the way the old ones did.
+    const Vec3 m1 = (pd - pa).cross(pc - pa), m2 = (pc - pb).cross(pd - pb);
+    if (!(m1.dot(n1 + n2) > 0) || !(m2.dot(n1 + n2) > 0)) return false;
+    const std::int32_t region = w_.regions[ring[0]];
+    const std::int32_t marker = b_.markers[f1->second];
+    w_.remove(ring[0]);
+    w_.remove(ring[1]);
+    for (const Tet& k : news) w_.add(k, region);
+    // The boundary faces of the new tets, as a tet's face opposite its inner vertex x.
+    auto outerFace = [&](const Tet& k) {
+      int i = 0;
+      while (k[i] != x) ++i;
+      const auto& f = kTetFaceVertices[i];
+      return TetFace{k[f[0]], k[f[1]], k[f[2]]};
+    };
+    replaceBoundaryFace(f1->second, outerFace(news[0]), marker);
+    const std::size_t i1 = f1->second, i2 = f2->second;
+    replaceBoundaryFace(i2, outerFace(news[1]), marker);
+    // Fans: a loses (a b d), b loses (a b c); c gains the face now at i2, d the one at i1.
+    auto drop = [&](std::int32_t v, std::size_t f) {
+      auto& fan = b_.fan[v];
+      fan.erase(std::remove(fan.begin(), fan.end(), std::int32_t(f)), fan.end());
+    };
+    auto holds = [&](std::size_t f, std::int32_t v) {
+      const TetFace& t = b_.faces[f];
+      return t[0] == v || t[1] == v || t[2] == v;
+    };
+    for (std::int32_t v : {a, b, c, d}) {
+      for (std::size_t f : {i1, i2}) {
+        drop(v, f);
+        if (holds(f, v)) b_.fan[v].push_back(std::int32_t(f));
+      }
+    }
+    b_.edgeSet.erase(edgeKey(a, b));
+    b_.edgeSet[edgeKey(c, d)] = 1;
+    ++boundaryFlips;
+    return true;
+  }
+
+  void replaceBoundaryFace(std::size_t index, const TetFace& face, std::int32_t marker) {
+    const TetFace old = b_.faces[index];
+    const std::uint64_t oldKey = faceKey(old[0], old[1], old[2]), newKey = faceKey(face[0], face[1], face[2]);
+    if (!b_.addedFaces.erase(oldKey)) b_.removedInputFaces[oldKey] = 1;
+    b_.addedFaces[newKey] = {face, marker};
+    b_.faceSet.erase(oldKey);
+    b_.faceSet[newKey] = 1;
+    b_.faceIndex.erase(oldKey);
+    b_.faceIndex[newKey] = std::int32_t(index);
+    b_.faces[index] = face;
+  }
 
   // Replaces the ring of tets around edge (a, b) by tets on a triangulation of the ring polygon,
   // when the worst new tet beats the worst old one.
@@ -815,7 +930,7 @@ private:
   }
 
   WorkMesh& w_;
-  const Boundary& b_;
+  Boundary& b_;
   const Smoother& smoother_;
   const Scorer& score_;
 };
@@ -858,6 +973,7 @@ TetSmoothResult smoothTets(const TetMesh& input, const TetSmoothOptions& o, cons
 
   auto clock = std::chrono::steady_clock::now();
   Boundary boundary = findBoundary(start, o.featureAngle);
+  boundary.facesListed = start.faces.size() == boundary.faces.size() && start.faceMarkers.size() == start.faces.size();
   WorkMesh work(start);
   Smoother smoother(work, boundary, o, o.maxBoundaryDeviation * start.bounds().diagonal());
   std::size_t relocations = 0, moved = 0;
@@ -934,8 +1050,9 @@ TetSmoothResult smoothTets(const TetMesh& input, const TetSmoothOptions& o, cons
     result.metrics.set("improve.flips23", improver.flips);
     result.metrics.set("improve.edge_removals", improver.removals);
     result.metrics.set("improve.vertex_moves", improver.moves);
+    result.metrics.set("improve.boundary_flips", improver.boundaryFlips);
   }
-  result.mesh = work.toMesh(start);
+  result.mesh = work.toMesh(start, boundary);
   addQuality(result.metrics, "after", result.mesh);
   double v0 = 0, v1 = 0;
   for (std::size_t t = 0; t < start.tets.size(); ++t) v0 += start.signedVolume(t);
