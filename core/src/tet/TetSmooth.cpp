@@ -677,13 +677,12 @@ private:
     };
     const auto o0 = others(ring[0]), o1 = others(ring[1]);
     // The apex x is the vertex both tets share besides a and b.
-    std::int32_t x = -1, c = -1, d = -1;
+    std::int32_t x = -1;
     for (auto u : o0)
       for (auto v : o1)
         if (u == v) x = u;
     if (x < 0) return false;
-    c = o0[0] == x ? o0[1] : o0[0];
-    d = o1[0] == x ? o1[1] : o1[0];
+    const std::int32_t c = o0[0] == x ? o0[1] : o0[0], d = o1[0] == x ? o1[1] : o1[0];
     if (c == d || !w_.holding({c, d}).empty()) return false;
     const auto f1 = b_.faceIndex.find(faceKey(a, b, c)), f2 = b_.faceIndex.find(faceKey(a, b, d));
     if (f1 == b_.faceIndex.end() || f2 == b_.faceIndex.end()) return false;
@@ -713,10 +712,11 @@ private:
       const auto& f = kTetFaceVertices[i];
       return TetFace{k[f[0]], k[f[1]], k[f[2]]};
     };
-    replaceBoundaryFace(f1->second, outerFace(news[0]), marker);
-    const std::size_t i1 = f1->second, i2 = f2->second;
+    // (The indices first: replacing a face changes the map the iterators point into.)
+    const std::size_t i1 = std::size_t(f1->second), i2 = std::size_t(f2->second);
+    replaceBoundaryFace(i1, outerFace(news[0]), marker);
     replaceBoundaryFace(i2, outerFace(news[1]), marker);
-    // Fans: a loses (a b d), b loses (a b c); c gains the face now at i2, d the one at i1.
+    // Fans: each of a, b, c and d now holds just those of the two faces it is a corner of.
     auto drop = [&](std::int32_t v, std::size_t f) {
       auto& fan = b_.fan[v];
       fan.erase(std::remove(fan.begin(), fan.end(), std::int32_t(f)), fan.end());
