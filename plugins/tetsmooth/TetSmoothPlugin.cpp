@@ -32,7 +32,7 @@ public:
         ParamSpec::boolean("boundary", TR("Move boundary vertices"), true)
             .withHelp(TR("Shorthand: false keeps the boundary fixed (same as vertices=inner)")),
         ParamSpec::boolean("improve", TR("Improve the worst tets"), false)
-            .withHelp(TR("After the sweeps: 2-3 and 3-2 flips, edge removal, flips of boundary edges between nearly flat boundary faces, and max-min vertex optimisation")),
+            .withHelp(TR("After the sweeps: 2-3 and 3-2 flips, edge removal, removal of boundary edges between nearly flat boundary faces, and max-min vertex optimisation")),
         ParamSpec::real("target_min_angle", TR("Smallest dihedral wanted"), 25.0, 1.0, 60.0).withUnit("°").asAdvanced(),
         ParamSpec::real("target_max_angle", TR("Largest dihedral wanted"), 130.0, 100.0, 179.0).withUnit("°").asAdvanced(),
         ParamSpec::real("feature_angle", TR("Crease angle"), 40.0, 1.0, 180.0)

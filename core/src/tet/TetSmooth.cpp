@@ -399,7 +399,8 @@ Vec3 closestOnTriangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& 
 
 // Boundary triangles at or above this smallest angle may get worse down to it.
 constexpr double kBoundaryAngleFloor = 30.0;
-// Two boundary faces whose normals differ by less than this may trade their shared edge.
+// Two boundary faces whose normals differ by less than this may trade their shared edge (edge
+// removal on the boundary: the boundary hardly moves).
 constexpr double kBoundaryFlipAngle = 10.0;
 
 class Smoother {
@@ -651,8 +652,6 @@ public:
       const auto& f = kTetFaceVertices[i];
       if (flip23(t, k[f[0]], k[f[1]], k[f[2]], worst)) return true;
     }
-    for (const auto& e : std::array<std::array<int, 2>, 6>{{{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}}})
-      if (flipBoundaryEdge(k[e[0]], k[e[1]])) return true;
     bool moved = false;
     for (auto v : k) moved |= optimiseVertex(v);
     return moved;
@@ -660,82 +659,6 @@ public:
 
 private:
   bool interiorEdge(std::int32_t a, std::int32_t b) const { return !b_.edgeSet.count(edgeKey(a, b)); }
-
-  // Where a boundary edge (a, b) has only two tets, (a b c x) and (a b x d) under the boundary
-  // faces (a b c) and (a b d): the 2-2 flip to the edge (c, d), when those faces are nearly flat
-  // together (the boundary hardly moves), carry one marker, and the new tets are better.
-  bool flipBoundaryEdge(std::int32_t a, std::int32_t b) {
-    if (!b_.facesListed || interiorEdge(a, b)) return false;
-    const std::vector<std::int32_t> ring = w_.holding({a, b});
-    if (ring.size() != 2 || w_.regions[ring[0]] != w_.regions[ring[1]]) return false;
-    auto others = [&](std::int32_t t) {
-      std::array<std::int32_t, 2> o{-1, -1};
-      int n = 0;
-      for (auto v : w_.tets[t])
-        if (v != a && v != b) o[n++] = v;
-      return o;
-    };
-    const auto o0 = others(ring[0]), o1 = others(ring[1]);
-    // The apex x is the vertex both tets share besides a and b.
-    std::int32_t x = -1;
-    for (auto u : o0)
-      for (auto v : o1)
-        if (u == v) x = u;
-    if (x < 0) return false;
-    const std::int32_t c = o0[0] == x ? o0[1] : o0[0], d = o1[0] == x ? o1[1] : o1[0];
-    if (c == d || !w_.holding({c, d}).empty()) return false;
-    const auto f1 = b_.faceIndex.find(faceKey(a, b, c)), f2 = b_.faceIndex.find(faceKey(a, b, d));
-    if (f1 == b_.faceIndex.end() || f2 == b_.faceIndex.end()) return false;
-    if (b_.markers[f1->second] != b_.markers[f2->second]) return false;
-    const Vec3 &pa = w_.points[a], &pb = w_.points[b], &pc = w_.points[c], &pd = w_.points[d];
-    // (a b c) and (a d b) are oriented alike; so are the new (a d c) and (b c d).
-    const Vec3 n1 = (pb - pa).cross(pc - pa).normalized(), n2 = (pd - pa).cross(pb - pa).normalized();
-    if (!(n1.dot(n2) > std::cos(kBoundaryFlipAngle / kDeg))) return false;
-    const double old = std::min(score_.tet(w_, w_.tets[ring[0]]), score_.tet(w_, w_.tets[ring[1]]));
-    std::array<Tet, 2> news = {Tet{a, c, d, x}, Tet{b, c, d, x}};
-    for (Tet& k : news)
-      if (signedVolume(w_.points[k[0]], w_.points[k[1]], w_.points[k[2]], w_.points[k[3]]) < 0) std::swap(k[2], k[3]);
-    const double worst = std::min(score_.tet(w_, news[0]), score_.tet(w_, news[1]));
-    if (!(worst > old + 1e-9) || worst <= 0) return false;
-    // The new boundary faces must not fold: they face the way the old ones did.
-    const Vec3 m1 = (pd - pa).cross(pc - pa), m2 = (pc - pb).cross(pd - pb);
-    if (!(m1.dot(n1 + n2) > 0) || !(m2.dot(n1 + n2) > 0)) return false;
-    const std::int32_t region = w_.regions[ring[0]];
-    const std::int32_t marker = b_.markers[f1->second];
-    w_.remove(ring[0]);
-    w_.remove(ring[1]);
-    for (const Tet& k : news) w_.add(k, region);
-    // The boundary faces of the new tets, as a tet's face opposite its inner vertex x.
-    auto outerFace = [&](const Tet& k) {
-      int i = 0;
-      while (k[i] != x) ++i;
-      const auto& f = kTetFaceVertices[i];
-      return TetFace{k[f[0]], k[f[1]], k[f[2]]};
-    };
-    // (The indices first: replacing a face changes the map the iterators point into.)
-    const std::size_t i1 = std::size_t(f1->second), i2 = std::size_t(f2->second);
-    replaceBoundaryFace(i1, outerFace(news[0]), marker);
-    replaceBoundaryFace(i2, outerFace(news[1]), marker);
-    // Fans: each of a, b, c and d now holds just those of the two faces it is a corner of.
-    auto drop = [&](std::int32_t v, std::size_t f) {
-      auto& fan = b_.fan[v];
-      fan.erase(std::remove(fan.begin(), fan.end(), std::int32_t(f)), fan.end());
-    };
-    auto holds = [&](std::size_t f, std::int32_t v) {
-      const TetFace& t = b_.faces[f];
-      return t[0] == v || t[1] == v || t[2] == v;
-    };
-    for (std::int32_t v : {a, b, c, d}) {
-      for (std::size_t f : {i1, i2}) {
-        drop(v, f);
-        if (holds(f, v)) b_.fan[v].push_back(std::int32_t(f));
-      }
-    }
-    b_.edgeSet.erase(edgeKey(a, b));
-    b_.edgeSet[edgeKey(c, d)] = 1;
-    ++boundaryFlips;
-    return true;
-  }
 
   void replaceBoundaryFace(std::size_t index, const TetFace& face, std::int32_t marker) {
     const TetFace old = b_.faces[index];
@@ -752,9 +675,10 @@ private:
   // Replaces the ring of tets around edge (a, b) by tets on a triangulation of the ring polygon,
   // when the worst new tet beats the worst old one.
   bool removeEdge(std::int32_t a, std::int32_t b, double worstBefore) {
-    if (!interiorEdge(a, b)) return false;
+    const bool onBoundary = !interiorEdge(a, b);
+    if (onBoundary && !b_.facesListed) return false;
     const std::vector<std::int32_t> ring = w_.holding({a, b});
-    if (ring.size() < 3 || ring.size() > 9) return false;
+    if (ring.size() < (onBoundary ? 2u : 3u) || ring.size() > 9) return false;
     const std::int32_t region = w_.regions[ring[0]];
     for (std::int32_t t : ring)
       if (w_.regions[t] != region) return false;
@@ -769,14 +693,26 @@ private:
       else
         pairs.emplace_back(other[1], other[0]);
     }
-    std::vector<std::int32_t> poly{pairs[0].first};
-    for (std::size_t k = 0; k + 1 < pairs.size(); ++k) {
+    // Around an inner edge the ring closes; around a boundary edge it is a chain from the vertex
+    // of one boundary face to that of the other, and the polygon closes across the boundary.
+    std::size_t start = 0;
+    if (onBoundary) {
+      auto isSecond = [&](std::int32_t v) {
+        return std::any_of(pairs.begin(), pairs.end(), [&](const auto& p) { return p.second == v; });
+      };
+      while (start < pairs.size() && isSecond(pairs[start].first)) ++start;
+      if (start == pairs.size()) return false;
+    }
+    std::vector<std::int32_t> poly{pairs[start].first};
+    for (std::size_t k = 0; k < pairs.size() - (onBoundary ? 0 : 1); ++k) {
       const std::int32_t last = poly.back();
       auto it = std::find_if(pairs.begin(), pairs.end(), [&](const auto& p) { return p.first == last; });
       if (it == pairs.end()) return false;
       poly.push_back(it->second);
     }
     const std::size_t n = poly.size();
+    BoundaryFaces faces;
+    if (onBoundary && !boundaryFacesToFlip(a, b, poly.front(), poly.back(), faces)) return false;
     double old = 1e300;
     for (std::int32_t t : ring) old = std::min(old, score_.tet(w_, w_.tets[t]));
     (void)worstBefore;
@@ -824,11 +760,85 @@ private:
       stack.push_back({i, k});
       stack.push_back({k, j});
     }
+    if (onBoundary) {
+      // The triangle on the closing edge gives the two new boundary faces: they must not fold.
+      const auto closing = std::find_if(tris.begin(), tris.end(), [&](const auto& t) { return t[0] == 0 && t[2] == n - 1; });
+      if (closing == tris.end()) return false;
+      const auto tets = orientedTets((*closing)[0], (*closing)[1], (*closing)[2]);
+      const std::int32_t inner = poly[(*closing)[1]];
+      faces.newWithB = outerFace(tets[0], inner);
+      faces.newWithA = outerFace(tets[1], inner);
+      if (!newFacesKeepTheirSide(faces)) return false;
+    }
     for (std::int32_t t : ring) w_.remove(t);
     for (const auto& tr : tris)
       for (const Tet& k : orientedTets(tr[0], tr[1], tr[2])) w_.add(k, region);
-    ++removals;
+    if (onBoundary) {
+      retireBoundaryEdge(a, b, poly.front(), poly.back(), faces);
+      ++boundaryFlips;
+    } else {
+      ++removals;
+    }
     return true;
+  }
+
+  // The two boundary faces on edge (a, b), when its removal may swap them for faces on (c, d).
+  struct BoundaryFaces {
+    std::size_t withA = 0, withB = 0;  // indices of (a b c) and (a b d) in the boundary faces
+    std::int32_t marker = 0;
+    Vec3 normal = Vec3::Zero();  // their outward normals, summed
+    TetFace newWithA{}, newWithB{};
+  };
+
+  bool boundaryFacesToFlip(std::int32_t a, std::int32_t b, std::int32_t c, std::int32_t d, BoundaryFaces& out) const {
+    if (c == d || !w_.holding({c, d}).empty()) return false;
+    const auto f1 = b_.faceIndex.find(faceKey(a, b, c)), f2 = b_.faceIndex.find(faceKey(a, b, d));
+    if (f1 == b_.faceIndex.end() || f2 == b_.faceIndex.end()) return false;
+    if (b_.markers[f1->second] != b_.markers[f2->second]) return false;
+    auto normal = [&](std::size_t f) {
+      const TetFace& t = b_.faces[f];
+      return Vec3((w_.points[t[1]] - w_.points[t[0]]).cross(w_.points[t[2]] - w_.points[t[0]]).normalized());
+    };
+    const Vec3 n1 = normal(std::size_t(f1->second)), n2 = normal(std::size_t(f2->second));
+    if (!(n1.dot(n2) > std::cos(kBoundaryFlipAngle / kDeg))) return false;
+    out.withA = std::size_t(f1->second);
+    out.withB = std::size_t(f2->second);
+    out.marker = b_.markers[f1->second];
+    out.normal = n1 + n2;
+    return true;
+  }
+
+  bool newFacesKeepTheirSide(const BoundaryFaces& f) const {
+    for (const TetFace& t : {f.newWithA, f.newWithB}) {
+      const Vec3 n = (w_.points[t[1]] - w_.points[t[0]]).cross(w_.points[t[2]] - w_.points[t[0]]);
+      if (!(n.dot(f.normal) > 0)) return false;
+    }
+    return true;
+  }
+
+  // A tet's face opposite one of its vertices, oriented out of the tet.
+  static TetFace outerFace(const Tet& k, std::int32_t opposite) {
+    int i = 0;
+    while (k[i] != opposite) ++i;
+    const auto& f = kTetFaceVertices[i];
+    return TetFace{k[f[0]], k[f[1]], k[f[2]]};
+  }
+
+  // Boundary faces (a b c) and (a b d) became (a d c)-like faces on the new edge (c, d).
+  void retireBoundaryEdge(std::int32_t a, std::int32_t b, std::int32_t c, std::int32_t d, const BoundaryFaces& f) {
+    replaceBoundaryFace(f.withA, f.newWithA, f.marker);
+    replaceBoundaryFace(f.withB, f.newWithB, f.marker);
+    // Fans: each of a, b, c and d now holds just those of the two faces it is a corner of.
+    for (std::int32_t v : {a, b, c, d}) {
+      auto& fan = b_.fan[v];
+      for (std::size_t i : {f.withA, f.withB}) {
+        fan.erase(std::remove(fan.begin(), fan.end(), std::int32_t(i)), fan.end());
+        const TetFace& t = b_.faces[i];
+        if (t[0] == v || t[1] == v || t[2] == v) fan.push_back(std::int32_t(i));
+      }
+    }
+    b_.edgeSet.erase(edgeKey(a, b));
+    b_.edgeSet[edgeKey(c, d)] = 1;
   }
 
   // Face (x, y, z) of tet t and the tet across it: three tets around the new edge between the

@@ -9,8 +9,9 @@
 // boundary edges, or where two markers meet) slide along the crease; crease corners stay.
 // A move is taken only if no tet around the vertex turns over and (by default) the star's worst
 // dihedral angles do not get worse. With `improve`, the worst tets are then worked on with
-// 2-3 and 3-2 flips, edge removal, 2-2 flips of boundary edges between nearly flat boundary faces
-// (the face list and its markers follow) and a max-min optimisation of vertex positions.
+// 2-3 and 3-2 flips, edge removal (also of boundary edges between nearly flat boundary faces,
+// which trades them for faces on a new edge; the face list and markers follow) and a max-min
+// optimisation of vertex positions.
 
 #include <bimesh/core/Progress.h>
 #include <bimesh/mesh/TetMesh.h>
