@@ -13,14 +13,7 @@ using namespace bimesh;
 
 namespace {
 
-std::string errorReading(const std::filesystem::path& path) {
-  try {
-    readFile(path);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+using test::errorReading;
 
 const char* kExtensions[] = {".off", ".ply", ".stl", ".obj", ".vtk", ".vtu", ".vtp", ".msh", ".mesh", ".node"};
 

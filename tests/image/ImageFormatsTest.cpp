@@ -26,14 +26,7 @@ std::shared_ptr<const ImageVolume> readImage(const std::filesystem::path& path, 
   return image;
 }
 
-std::string errorReading(const std::filesystem::path& path) {
-  try {
-    readFile(path);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+using test::errorReading;
 
 void expectRefused(const std::filesystem::path& path, const std::string& reason) {
   const std::string err = errorReading(path);

@@ -82,14 +82,7 @@ std::shared_ptr<const ImageVolume> readMap(const std::filesystem::path& path, st
   return image;
 }
 
-std::string errorReading(const std::filesystem::path& path) {
-  try {
-    readFile(path);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+using test::errorReading;
 
 }  // namespace
 

@@ -23,14 +23,7 @@ std::shared_ptr<const Molecule> readMolecule(const std::filesystem::path& path, 
   return m;
 }
 
-std::string errorReading(const std::filesystem::path& path) {
-  try {
-    readFile(path);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+using test::errorReading;
 
 const Atom* find(const Molecule& m, const std::string& name, int residue) {
   for (const Atom& a : m.atoms)

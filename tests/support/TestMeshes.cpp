@@ -1,6 +1,7 @@
 #include "TestMeshes.h"
 
 #include <bimesh/core/Error.h>
+#include <bimesh/io/MeshIO.h>
 
 #include <cmath>
 #include <unistd.h>
@@ -128,6 +129,15 @@ std::string readText(const std::filesystem::path& path) {
 void writeText(const std::filesystem::path& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary);
   out << text;
+}
+
+std::string errorReading(const std::filesystem::path& path) {
+  try {
+    readFile(path);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
 }
 
 }  // namespace bimesh::test

@@ -29,4 +29,7 @@ std::filesystem::path sharedData();
 std::string readText(const std::filesystem::path& path);
 void writeText(const std::filesystem::path& path, const std::string& text);
 
+// The message of the InputError that reading the file gives, or "" when it reads.
+std::string errorReading(const std::filesystem::path& path);
+
 }  // namespace bimesh::test
