@@ -1044,6 +1044,7 @@ TetSmoothResult smoothTets(const TetMesh& input, const TetSmoothOptions& o, cons
       std::size_t changed = 0;
       std::vector<std::int32_t> touched;
       for (std::size_t t = 0; t < bad.size(); ++t) {
+        if ((t & 4095) == 0) progress.throwIfCancelled();  // a pass over a big mesh takes seconds
         if (!bad[t] || !work.alive[t]) continue;
         const Tet before = work.tets[t];
         if (improver.work(std::int32_t(t))) {
