@@ -647,10 +647,10 @@ public:
     if (worst >= 1.0) return false;
     // Topological changes first: edge removal (including 3-2 flips), then 2-3 flips.
     for (const auto& e : std::array<std::array<int, 2>, 6>{{{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}}})
-      if (removeEdge(k[e[0]], k[e[1]], worst)) return true;
+      if (removeEdge(k[e[0]], k[e[1]])) return true;
     for (int i = 0; i < 4; ++i) {
       const auto& f = kTetFaceVertices[i];
-      if (flip23(t, k[f[0]], k[f[1]], k[f[2]], worst)) return true;
+      if (flip23(k[f[0]], k[f[1]], k[f[2]])) return true;
     }
     bool moved = false;
     for (auto v : k) moved |= optimiseVertex(v);
@@ -674,7 +674,7 @@ private:
 
   // Replaces the ring of tets around edge (a, b) by tets on a triangulation of the ring polygon,
   // when the worst new tet beats the worst old one.
-  bool removeEdge(std::int32_t a, std::int32_t b, double worstBefore) {
+  bool removeEdge(std::int32_t a, std::int32_t b) {
     const bool onBoundary = !interiorEdge(a, b);
     if (onBoundary && !b_.facesListed) return false;
     const std::vector<std::int32_t> ring = w_.holding({a, b});
@@ -715,11 +715,10 @@ private:
     if (onBoundary && !boundaryFacesToFlip(a, b, poly.front(), poly.back(), faces)) return false;
     double old = 1e300;
     for (std::int32_t t : ring) old = std::min(old, score_.tet(w_, w_.tets[t]));
-    (void)worstBefore;
     // Best triangulation of the polygon (Klincsek): each triangle gives one tet with a and one
     // with b. The polygon's orientation seen from b decides how they are oriented; a triangle
     // that is reflex there gives a negative tet and scores -1.
-    const Vec3 &pa = w_.points[a], &pb = w_.points[b];
+    const Vec3& pb = w_.points[b];
     double cone = 0;
     for (std::size_t k = 1; k + 1 < n; ++k) cone += signedVolume(w_.points[poly[0]], w_.points[poly[k]], w_.points[poly[k + 1]], pb);
     const bool towardsB = cone > 0;
@@ -731,7 +730,6 @@ private:
       const auto t = orientedTets(i, k, j);
       return std::min(score_.tet(w_, t[0]), score_.tet(w_, t[1]));
     };
-    (void)pa;
     std::vector<std::vector<double>> best(n, std::vector<double>(n, 1e300));
     std::vector<std::vector<int>> split(n, std::vector<int>(n, -1));
     for (std::size_t gap = 2; gap < n; ++gap)
@@ -841,9 +839,9 @@ private:
     b_.edgeSet[edgeKey(c, d)] = 1;
   }
 
-  // Face (x, y, z) of tet t and the tet across it: three tets around the new edge between the
+  // Interior face (x, y, z) and its two tets: three tets around the new edge between the
   // two far vertices, when better.
-  bool flip23(std::int32_t t, std::int32_t x, std::int32_t y, std::int32_t z, double worstBefore) {
+  bool flip23(std::int32_t x, std::int32_t y, std::int32_t z) {
     if (b_.faceSet.count(faceKey(x, y, z))) return false;
     const std::vector<std::int32_t> two = w_.holding({x, y, z});
     if (two.size() != 2 || w_.regions[two[0]] != w_.regions[two[1]]) return false;
@@ -854,8 +852,6 @@ private:
     };
     const std::int32_t d = apex(two[0]), e = apex(two[1]);
     const double old = std::min(score_.tet(w_, w_.tets[two[0]]), score_.tet(w_, w_.tets[two[1]]));
-    (void)t;
-    (void)worstBefore;
     std::array<Tet, 3> news = {Tet{x, y, d, e}, Tet{y, z, d, e}, Tet{z, x, d, e}};
     // All three must turn the same way: only then does the new edge d-e pass through x y z.
     if (signedVolume(w_.points[x], w_.points[y], w_.points[d], w_.points[e]) < 0)
