@@ -27,31 +27,42 @@ public:
     info_.id = "surface.delete_faces";
     info_.version = "1.0.0";
     info_.translationContext = kTranslationContext;
-    info_.title = TR("Delete faces");
-    info_.category = TR("Surface");
-    info_.help = TR("Deletes a face selection, or faces chosen by rules: facing towards (or away from) a direction, "
-                    "outside a box, or in parts smaller than a number of faces or a share of the area (applied "
-                    "last, so debris left by the other rules goes too). Vertices left without faces are removed and "
-                    "a vertex where the remaining faces meet only at a point is split, so a manifold stays one.");
-    info_.inputs = {{"surface", kinds(DataKind::Surface), TR("Surface"), TR("The surface to delete faces from"), false},
-                    selectionPort(TR("Faces to delete"))};
-    info_.outputs = {{"surface", kinds(DataKind::Surface), TR("Surface"), "", false}};
+    info_.title = QT_TRANSLATE_NOOP("bimesh.edit", "Delete faces");
+    info_.category = QT_TRANSLATE_NOOP("bimesh.edit", "Surface");
+    info_.help = QT_TRANSLATE_NOOP(
+        "bimesh.edit",
+        "Deletes a face selection, or faces chosen by rules: facing towards (or away from) a direction, "
+        "outside a box, or in parts smaller than a number of faces or a share of the area (applied "
+        "last, so debris left by the other rules goes too). Vertices left without faces are removed and "
+        "a vertex where the remaining faces meet only at a point is split, so a manifold stays one.");
+    info_.inputs = {{"surface", kinds(DataKind::Surface), QT_TRANSLATE_NOOP("bimesh.edit", "Surface"),
+                     QT_TRANSLATE_NOOP("bimesh.edit", "The surface to delete faces from"), false},
+                    selectionPort(QT_TRANSLATE_NOOP("bimesh.edit", "Faces to delete"))};
+    info_.outputs = {{"surface", kinds(DataKind::Surface), QT_TRANSLATE_NOOP("bimesh.edit", "Surface"), "", false}};
     info_.params = {
-        ParamSpec::choice("facing", TR("Delete by facing"), "off",
-                          {{"off", TR("Off"), ""},
-                           {"towards", TR("Facing the direction"), TR("Faces whose normal is within the angle of it")},
-                           {"away", TR("Not facing the direction"), TR("Faces whose normal deviates by more")}}),
-        ParamSpec::string("direction", TR("Direction"), "0,0,1").withHelp(TR("x,y,z of the direction faces are compared with")),
-        ParamSpec::real("angle", TR("Angle"), 30.0, 0.0, 180.0).withUnit("°"),
-        ParamSpec::string("box_min", TR("Box minimum"), "")
-            .withHelp(TR("x,y,z of the lowest corner of the box to keep; faces whose centre is outside are deleted")),
-        ParamSpec::string("box_max", TR("Box maximum"), "").withHelp(TR("x,y,z of the highest corner of the box to keep")),
-        ParamSpec::integer("min_part_faces", TR("Smallest part"), 0, 0, 1000000000)
-            .withUnit(TR("faces"))
-            .withHelp(TR("Parts (connected through vertices) with fewer faces are deleted; 0: off")),
-        ParamSpec::real("min_part_area", TR("Smallest part area"), 0.0, 0.0, 100.0)
+        ParamSpec::choice("facing", QT_TRANSLATE_NOOP("bimesh.edit", "Delete by facing"), "off",
+                          {{"off", QT_TRANSLATE_NOOP("bimesh.edit", "Off"), ""},
+                           {"towards", QT_TRANSLATE_NOOP("bimesh.edit", "Facing the direction"),
+                            QT_TRANSLATE_NOOP("bimesh.edit", "Faces whose normal is within the angle of it")},
+                           {"away", QT_TRANSLATE_NOOP("bimesh.edit", "Not facing the direction"),
+                            QT_TRANSLATE_NOOP("bimesh.edit", "Faces whose normal deviates by more")}}),
+        ParamSpec::string("direction", QT_TRANSLATE_NOOP("bimesh.edit", "Direction"), "0,0,1")
+            .withHelp(QT_TRANSLATE_NOOP("bimesh.edit", "x,y,z of the direction faces are compared with")),
+        ParamSpec::real("angle", QT_TRANSLATE_NOOP("bimesh.edit", "Angle"), 30.0, 0.0, 180.0).withUnit("°"),
+        ParamSpec::string("box_min", QT_TRANSLATE_NOOP("bimesh.edit", "Box minimum"), "")
+            .withHelp(QT_TRANSLATE_NOOP(
+                "bimesh.edit",
+                "x,y,z of the lowest corner of the box to keep; faces whose centre is outside are deleted")),
+        ParamSpec::string("box_max", QT_TRANSLATE_NOOP("bimesh.edit", "Box maximum"), "")
+            .withHelp(QT_TRANSLATE_NOOP("bimesh.edit", "x,y,z of the highest corner of the box to keep")),
+        ParamSpec::integer("min_part_faces", QT_TRANSLATE_NOOP("bimesh.edit", "Smallest part"), 0, 0, 1000000000)
+            .withUnit(QT_TRANSLATE_NOOP("bimesh.edit", "faces"))
+            .withHelp(QT_TRANSLATE_NOOP("bimesh.edit",
+                                        "Parts (connected through vertices) with fewer faces are deleted; 0: off")),
+        ParamSpec::real("min_part_area", QT_TRANSLATE_NOOP("bimesh.edit", "Smallest part area"), 0.0, 0.0, 100.0)
             .withUnit("%")
-            .withHelp(TR("Parts with less than this share of the total area are deleted; 0: off"))};
+            .withHelp(QT_TRANSLATE_NOOP("bimesh.edit",
+                                        "Parts with less than this share of the total area are deleted; 0: off"))};
     for (ParamSpec& p : selectionParams()) info_.params.push_back(std::move(p));
   }
   const StageInfo& info() const override { return info_; }

@@ -8,11 +8,10 @@
 
 #include <vector>
 
-// All editing stages translate in one context.
-#define TR(text) QT_TRANSLATE_NOOP("bimesh.edit", text)
-
 namespace bimesh::edit {
 
+// All editing stages translate in one context: their texts are marked
+// QT_TRANSLATE_NOOP("bimesh.edit", ...) (lupdate needs the literal, so no constant there).
 inline constexpr const char* kTranslationContext = "bimesh.edit";
 
 StagePtr deleteFacesStage();

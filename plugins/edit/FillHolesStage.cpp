@@ -11,40 +11,63 @@ public:
     info_.id = "surface.fill_holes";
     info_.version = "1.0.0";
     info_.translationContext = kTranslationContext;
-    info_.title = TR("Fill holes");
-    info_.category = TR("Surface");
-    info_.help = TR("Closes border loops up to a size: a minimum-weight triangulation of each loop (smallest largest "
-                    "dihedral angle, then area, after Liepa), refined to the edge length around the hole, faired so "
-                    "that the patch continues the surface's curvature (minimum variation; a flat membrane where the "
-                    "surface meets the hole at a crease), remeshed and angle-repaired. A patch never repeats an edge of the "
-                    "surface, and one that would cross the surface is tried flatter and otherwise left out. Each hole "
-                    "is reported with what was done.");
-    info_.inputs = {{"surface", kinds(DataKind::Surface), TR("Surface"), TR("The surface with holes"), false}};
-    info_.outputs = {{"surface", kinds(DataKind::Surface), TR("Surface"), "", false}};
+    info_.title = QT_TRANSLATE_NOOP("bimesh.edit", "Fill holes");
+    info_.category = QT_TRANSLATE_NOOP("bimesh.edit", "Surface");
+    info_.help = QT_TRANSLATE_NOOP(
+        "bimesh.edit",
+        "Closes border loops up to a size: a minimum-weight triangulation of each loop (smallest largest "
+        "dihedral angle, then area, after Liepa), refined to the edge length around the hole, faired so "
+        "that the patch continues the surface's curvature (minimum variation; a flat membrane where the "
+        "surface meets the hole at a crease), remeshed and angle-repaired. A patch never repeats an edge of the "
+        "surface, and one that would cross the surface is tried flatter and otherwise left out. Each hole "
+        "is reported with what was done.");
+    info_.inputs = {{"surface", kinds(DataKind::Surface), QT_TRANSLATE_NOOP("bimesh.edit", "Surface"),
+                     QT_TRANSLATE_NOOP("bimesh.edit", "The surface with holes"), false}};
+    info_.outputs = {{"surface", kinds(DataKind::Surface), QT_TRANSLATE_NOOP("bimesh.edit", "Surface"), "", false}};
     info_.params = {
-        ParamSpec::integer("max_edges", TR("Largest hole"), 1000, 3, 20000)
-            .withUnit(TR("edges"))
-            .withHelp(TR("Loops with more border edges stay open (the triangulation takes the cube of this in time)")),
-        ParamSpec::length("max_diameter", TR("Widest hole"), Length{0.0, false})
-            .withHelp(TR("Loops whose bounding box diagonal is longer stay open; 0: any (write 10% for a tenth of the "
-                         "surface's diagonal)")),
-        ParamSpec::choice("fairing", TR("Fairing"), "auto",
-                          {{"auto", TR("Automatic"), TR("Minimum variation, or membrane where the surface meets the hole at a crease")},
-                           {"minimum_variation", TR("Minimum variation"), TR("Continues the surface's curvature (tri-Laplacian)")},
-                           {"thin_plate", TR("Thin plate"), TR("Continues the surface's tangents (bi-Laplacian)")},
-                           {"membrane", TR("Membrane"), TR("The least-area patch on the border (Laplacian)")},
-                           {"none", TR("None"), TR("The refined triangulation, flat")}}),
-        ParamSpec::boolean("refine", TR("Refine"), true)
-            .withHelp(TR("Refine the patch to the edge length around the hole; off: the triangulation of the loop only")),
-        ParamSpec::real("min_angle", TR("Smallest angle wanted"), 25.0, 0.0, 35.0).withUnit("°").asAdvanced(),
-        ParamSpec::real("max_angle", TR("Largest angle wanted"), 120.0, 90.0, 180.0).withUnit("°").asAdvanced(),
-        ParamSpec::real("crease_angle", TR("Crease angle"), 60.0, 0.0, 180.0)
+        ParamSpec::integer("max_edges", QT_TRANSLATE_NOOP("bimesh.edit", "Largest hole"), 1000, 3, 20000)
+            .withUnit(QT_TRANSLATE_NOOP("bimesh.edit", "edges"))
+            .withHelp(QT_TRANSLATE_NOOP(
+                "bimesh.edit",
+                "Loops with more border edges stay open (the triangulation takes the cube of this in time)")),
+        ParamSpec::length("max_diameter", QT_TRANSLATE_NOOP("bimesh.edit", "Widest hole"), Length{0.0, false})
+            .withHelp(QT_TRANSLATE_NOOP(
+                "bimesh.edit",
+                "Loops whose bounding box diagonal is longer stay open; 0: any (write 10% for a tenth of the "
+                "surface's diagonal)")),
+        ParamSpec::choice(
+            "fairing", QT_TRANSLATE_NOOP("bimesh.edit", "Fairing"), "auto",
+            {{"auto", QT_TRANSLATE_NOOP("bimesh.edit", "Automatic"),
+              QT_TRANSLATE_NOOP("bimesh.edit",
+                                "Minimum variation, or membrane where the surface meets the hole at a crease")},
+             {"minimum_variation", QT_TRANSLATE_NOOP("bimesh.edit", "Minimum variation"),
+              QT_TRANSLATE_NOOP("bimesh.edit", "Continues the surface's curvature (tri-Laplacian)")},
+             {"thin_plate", QT_TRANSLATE_NOOP("bimesh.edit", "Thin plate"),
+              QT_TRANSLATE_NOOP("bimesh.edit", "Continues the surface's tangents (bi-Laplacian)")},
+             {"membrane", QT_TRANSLATE_NOOP("bimesh.edit", "Membrane"),
+              QT_TRANSLATE_NOOP("bimesh.edit", "The least-area patch on the border (Laplacian)")},
+             {"none", QT_TRANSLATE_NOOP("bimesh.edit", "None"),
+              QT_TRANSLATE_NOOP("bimesh.edit", "The refined triangulation, flat")}}),
+        ParamSpec::boolean("refine", QT_TRANSLATE_NOOP("bimesh.edit", "Refine"), true)
+            .withHelp(QT_TRANSLATE_NOOP(
+                "bimesh.edit",
+                "Refine the patch to the edge length around the hole; off: the triangulation of the loop only")),
+        ParamSpec::real("min_angle", QT_TRANSLATE_NOOP("bimesh.edit", "Smallest angle wanted"), 25.0, 0.0, 35.0)
             .withUnit("°")
-            .withHelp(TR("Automatic fairing: where the surface's faces along the hole stand steeper than this against "
-                         "the patch, the patch stays flat"))
             .asAdvanced(),
-        ParamSpec::boolean("avoid_intersections", TR("Avoid intersections"), true)
-            .withHelp(TR("Leave a hole open rather than fill it with a patch that crosses the surface"))
+        ParamSpec::real("max_angle", QT_TRANSLATE_NOOP("bimesh.edit", "Largest angle wanted"), 120.0, 90.0, 180.0)
+            .withUnit("°")
+            .asAdvanced(),
+        ParamSpec::real("crease_angle", QT_TRANSLATE_NOOP("bimesh.edit", "Crease angle"), 60.0, 0.0, 180.0)
+            .withUnit("°")
+            .withHelp(QT_TRANSLATE_NOOP(
+                "bimesh.edit",
+                "Automatic fairing: where the surface's faces along the hole stand steeper than this against "
+                "the patch, the patch stays flat"))
+            .asAdvanced(),
+        ParamSpec::boolean("avoid_intersections", QT_TRANSLATE_NOOP("bimesh.edit", "Avoid intersections"), true)
+            .withHelp(QT_TRANSLATE_NOOP("bimesh.edit",
+                                        "Leave a hole open rather than fill it with a patch that crosses the surface"))
             .asAdvanced()};
   }
   const StageInfo& info() const override { return info_; }

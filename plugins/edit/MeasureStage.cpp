@@ -12,14 +12,18 @@ public:
     info_.id = "mesh.measure";
     info_.version = "1.0.0";
     info_.translationContext = kTranslationContext;
-    info_.title = TR("Measure surface");
-    info_.category = TR("Quality");
-    info_.help = TR("The surface at a glance: area, enclosed volume, parts, genus, border loops, bounding box and the "
-                    "angle histograms, with the largest parts listed. For a tetrahedral mesh, its boundary surface. "
-                    "mesh.quality gives the element quality of tet meshes.");
-    info_.inputs = {{"mesh", DataKind::Surface | DataKind::TetMesh, TR("Mesh"), TR("The surface (or tet mesh) to measure"), false}};
-    info_.params = {ParamSpec::integer("list_parts", TR("Parts listed"), 10, 0, 10000)
-                        .withHelp(TR("How many of the largest parts to describe one by one"))};
+    info_.title = QT_TRANSLATE_NOOP("bimesh.edit", "Measure surface");
+    info_.category = QT_TRANSLATE_NOOP("bimesh.edit", "Quality");
+    info_.help = QT_TRANSLATE_NOOP(
+        "bimesh.edit",
+        "The surface at a glance: area, enclosed volume, parts, genus, border loops, bounding box and the "
+        "angle histograms, with the largest parts listed. For a tetrahedral mesh, its boundary surface. "
+        "mesh.quality gives the element quality of tet meshes.");
+    info_.inputs = {{"mesh", DataKind::Surface | DataKind::TetMesh, QT_TRANSLATE_NOOP("bimesh.edit", "Mesh"),
+                     QT_TRANSLATE_NOOP("bimesh.edit", "The surface (or tet mesh) to measure"), false}};
+    info_.params = {
+        ParamSpec::integer("list_parts", QT_TRANSLATE_NOOP("bimesh.edit", "Parts listed"), 10, 0, 10000)
+            .withHelp(QT_TRANSLATE_NOOP("bimesh.edit", "How many of the largest parts to describe one by one"))};
   }
   const StageInfo& info() const override { return info_; }
 

@@ -11,21 +11,29 @@ public:
     info_.id = "surface.orient";
     info_.version = "1.0.0";
     info_.translationContext = kTranslationContext;
-    info_.title = TR("Orient normals");
-    info_.category = TR("Surface");
-    info_.help = TR("Orients every part of the surface consistently (faces that run against their neighbours are "
-                    "turned) and turns each part so that its normals point out of it: by its signed volume when it "
-                    "is closed, by its generalized winding number just in front of and behind its faces when it has "
-                    "holes. Copies the reader made at non-manifold spots stay separate vertices.");
-    info_.inputs = {{"surface", kinds(DataKind::Surface), TR("Surface"), TR("The surface to orient"), false}};
-    info_.outputs = {{"surface", kinds(DataKind::Surface), TR("Surface"), "", false}};
+    info_.title = QT_TRANSLATE_NOOP("bimesh.edit", "Orient normals");
+    info_.category = QT_TRANSLATE_NOOP("bimesh.edit", "Surface");
+    info_.help = QT_TRANSLATE_NOOP(
+        "bimesh.edit",
+        "Orients every part of the surface consistently (faces that run against their neighbours are "
+        "turned) and turns each part so that its normals point out of it: by its signed volume when it "
+        "is closed, by its generalized winding number just in front of and behind its faces when it has "
+        "holes. Copies the reader made at non-manifold spots stay separate vertices.");
+    info_.inputs = {{"surface", kinds(DataKind::Surface), QT_TRANSLATE_NOOP("bimesh.edit", "Surface"),
+                     QT_TRANSLATE_NOOP("bimesh.edit", "The surface to orient"), false}};
+    info_.outputs = {{"surface", kinds(DataKind::Surface), QT_TRANSLATE_NOOP("bimesh.edit", "Surface"), "", false}};
     info_.params = {
-        ParamSpec::choice("test", TR("Inside test"), "auto",
-                          {{"auto", TR("Automatic"), TR("Signed volume for closed parts, winding number for open ones")},
-                           {"volume", TR("Signed volume"), TR("Exact for closed parts")},
-                           {"winding", TR("Winding number"), TR("Robust to holes")}}),
-        ParamSpec::choice("normals", TR("Normals"), "outward",
-                          {{"outward", TR("Outward"), ""}, {"inward", TR("Inward"), ""}})};
+        ParamSpec::choice(
+            "test", QT_TRANSLATE_NOOP("bimesh.edit", "Inside test"), "auto",
+            {{"auto", QT_TRANSLATE_NOOP("bimesh.edit", "Automatic"),
+              QT_TRANSLATE_NOOP("bimesh.edit", "Signed volume for closed parts, winding number for open ones")},
+             {"volume", QT_TRANSLATE_NOOP("bimesh.edit", "Signed volume"),
+              QT_TRANSLATE_NOOP("bimesh.edit", "Exact for closed parts")},
+             {"winding", QT_TRANSLATE_NOOP("bimesh.edit", "Winding number"),
+              QT_TRANSLATE_NOOP("bimesh.edit", "Robust to holes")}}),
+        ParamSpec::choice("normals", QT_TRANSLATE_NOOP("bimesh.edit", "Normals"), "outward",
+                          {{"outward", QT_TRANSLATE_NOOP("bimesh.edit", "Outward"), ""},
+                           {"inward", QT_TRANSLATE_NOOP("bimesh.edit", "Inward"), ""}})};
   }
   const StageInfo& info() const override { return info_; }
 

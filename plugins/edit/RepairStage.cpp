@@ -12,30 +12,43 @@ public:
     info_.id = "surface.repair";
     info_.version = "1.0.0";
     info_.translationContext = kTranslationContext;
-    info_.title = TR("Repair surface");
-    info_.category = TR("Surface");
-    info_.help = TR("Cleans up a broken surface as the file holds it: merges near-duplicate vertices, drops faces "
-                    "that repeat another's vertices, pairs the faces around edges held by three or more into separate "
-                    "sheets (or removes the smallest), splits non-manifold vertices, collapses or flips zero-area "
-                    "faces away, removes vertices no face uses, orients every part outward and finds "
-                    "self-intersections. Faces a reader dropped because they referred to missing vertices are in "
-                    "the reader's warnings; the holes they left are reported here as border loops, for "
-                    "surface.fill_holes. Self-intersecting surfaces are best rebuilt with surface.remesh.");
-    info_.inputs = {{"surface", kinds(DataKind::Surface), TR("Surface"), TR("The surface to repair"), false}};
-    info_.outputs = {{"surface", kinds(DataKind::Surface), TR("Surface"), "", false}};
+    info_.title = QT_TRANSLATE_NOOP("bimesh.edit", "Repair surface");
+    info_.category = QT_TRANSLATE_NOOP("bimesh.edit", "Surface");
+    info_.help = QT_TRANSLATE_NOOP(
+        "bimesh.edit",
+        "Cleans up a broken surface as the file holds it: merges near-duplicate vertices, drops faces "
+        "that repeat another's vertices, pairs the faces around edges held by three or more into separate "
+        "sheets (or removes the smallest), splits non-manifold vertices, collapses or flips zero-area "
+        "faces away, removes vertices no face uses, orients every part outward and finds "
+        "self-intersections. Faces a reader dropped because they referred to missing vertices are in "
+        "the reader's warnings; the holes they left are reported here as border loops, for "
+        "surface.fill_holes. Self-intersecting surfaces are best rebuilt with surface.remesh.");
+    info_.inputs = {{"surface", kinds(DataKind::Surface), QT_TRANSLATE_NOOP("bimesh.edit", "Surface"),
+                     QT_TRANSLATE_NOOP("bimesh.edit", "The surface to repair"), false}};
+    info_.outputs = {{"surface", kinds(DataKind::Surface), QT_TRANSLATE_NOOP("bimesh.edit", "Surface"), "", false}};
     info_.params = {
-        ParamSpec::length("merge_distance", TR("Merge distance"), Length{1e-6, true})
-            .withHelp(TR("Vertices closer than this become one (0: only equal coordinates); the default is a "
-                         "millionth of the diagonal, 1e-4%")),
-        ParamSpec::choice("non_manifold", TR("Non-manifold edges"), "split",
-                          {{"split", TR("Split into sheets"), TR("Faces around the edge are paired; the sheets are kept apart")},
-                           {"remove", TR("Remove faces"), TR("The smallest faces go until two are left")}}),
-        ParamSpec::choice("self_intersections", TR("Self-intersections"), "report",
-                          {{"report", TR("Report"), TR("Count them; surface.remesh rebuilds such surfaces robustly")},
-                           {"remove", TR("Remove"), TR("Delete the faces involved; surface.fill_holes closes the holes")},
-                           {"ignore", TR("Ignore"), TR("Do not look for them (faster)")}}),
-        ParamSpec::boolean("orient", TR("Orient outward"), true)
-            .withHelp(TR("Turn every part to face outward (otherwise only consistently)"))};
+        ParamSpec::length("merge_distance", QT_TRANSLATE_NOOP("bimesh.edit", "Merge distance"), Length{1e-6, true})
+            .withHelp(
+                QT_TRANSLATE_NOOP("bimesh.edit",
+                                  "Vertices closer than this become one (0: only equal coordinates); the default is a "
+                                  "millionth of the diagonal, 1e-4%")),
+        ParamSpec::choice(
+            "non_manifold", QT_TRANSLATE_NOOP("bimesh.edit", "Non-manifold edges"), "split",
+            {{"split", QT_TRANSLATE_NOOP("bimesh.edit", "Split into sheets"),
+              QT_TRANSLATE_NOOP("bimesh.edit", "Faces around the edge are paired; the sheets are kept apart")},
+             {"remove", QT_TRANSLATE_NOOP("bimesh.edit", "Remove faces"),
+              QT_TRANSLATE_NOOP("bimesh.edit", "The smallest faces go until two are left")}}),
+        ParamSpec::choice(
+            "self_intersections", QT_TRANSLATE_NOOP("bimesh.edit", "Self-intersections"), "report",
+            {{"report", QT_TRANSLATE_NOOP("bimesh.edit", "Report"),
+              QT_TRANSLATE_NOOP("bimesh.edit", "Count them; surface.remesh rebuilds such surfaces robustly")},
+             {"remove", QT_TRANSLATE_NOOP("bimesh.edit", "Remove"),
+              QT_TRANSLATE_NOOP("bimesh.edit", "Delete the faces involved; surface.fill_holes closes the holes")},
+             {"ignore", QT_TRANSLATE_NOOP("bimesh.edit", "Ignore"),
+              QT_TRANSLATE_NOOP("bimesh.edit", "Do not look for them (faster)")}}),
+        ParamSpec::boolean("orient", QT_TRANSLATE_NOOP("bimesh.edit", "Orient outward"), true)
+            .withHelp(
+                QT_TRANSLATE_NOOP("bimesh.edit", "Turn every part to face outward (otherwise only consistently)"))};
   }
   const StageInfo& info() const override { return info_; }
 

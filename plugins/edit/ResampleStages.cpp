@@ -23,28 +23,40 @@ public:
     info_.id = "surface.refine";
     info_.version = "1.0.0";
     info_.translationContext = kTranslationContext;
-    info_.title = TR("Refine surface");
-    info_.category = TR("Surface");
-    info_.help = TR("Makes the triangles smaller: isotropic remeshing to a target edge length (split, collapse, flip, "
-                    "tangential relaxation, projection onto the input; then angle repair), or Loop subdivision of the "
-                    "whole surface. Works on the whole surface (a face selection is not supported yet).");
-    info_.inputs = {{"surface", kinds(DataKind::Surface), TR("Surface"), TR("The surface to refine"), false}};
-    info_.outputs = {{"surface", kinds(DataKind::Surface), TR("Surface"), "", false}};
+    info_.title = QT_TRANSLATE_NOOP("bimesh.edit", "Refine surface");
+    info_.category = QT_TRANSLATE_NOOP("bimesh.edit", "Surface");
+    info_.help = QT_TRANSLATE_NOOP(
+        "bimesh.edit",
+        "Makes the triangles smaller: isotropic remeshing to a target edge length (split, collapse, flip, "
+        "tangential relaxation, projection onto the input; then angle repair), or Loop subdivision of the "
+        "whole surface. Works on the whole surface (a face selection is not supported yet).");
+    info_.inputs = {{"surface", kinds(DataKind::Surface), QT_TRANSLATE_NOOP("bimesh.edit", "Surface"),
+                     QT_TRANSLATE_NOOP("bimesh.edit", "The surface to refine"), false}};
+    info_.outputs = {{"surface", kinds(DataKind::Surface), QT_TRANSLATE_NOOP("bimesh.edit", "Surface"), "", false}};
     info_.params = {
-        ParamSpec::choice("method", TR("Method"), "isotropic",
-                          {{"isotropic", TR("Isotropic remeshing"), TR("To the target edge length, on the input's surface")},
-                           {"loop", TR("Loop subdivision"), TR("Each level splits every triangle in four and smooths")}}),
-        ParamSpec::length("target_edge", TR("Target edge length"), Length{0.01, true}, 1e-300)
-            .withHelp(TR("Isotropic: the edge length wanted (1% of the diagonal by default)")),
-        ParamSpec::integer("levels", TR("Subdivision levels"), 1, 1, 5).withHelp(TR("Loop: how many times to subdivide")),
-        ParamSpec::real("min_angle", TR("Smallest angle wanted"), 30.0, 0.0, 35.0)
+        ParamSpec::choice("method", QT_TRANSLATE_NOOP("bimesh.edit", "Method"), "isotropic",
+                          {{"isotropic", QT_TRANSLATE_NOOP("bimesh.edit", "Isotropic remeshing"),
+                            QT_TRANSLATE_NOOP("bimesh.edit", "To the target edge length, on the input's surface")},
+                           {"loop", QT_TRANSLATE_NOOP("bimesh.edit", "Loop subdivision"),
+                            QT_TRANSLATE_NOOP("bimesh.edit", "Each level splits every triangle in four and smooths")}}),
+        ParamSpec::length("target_edge", QT_TRANSLATE_NOOP("bimesh.edit", "Target edge length"), Length{0.01, true},
+                          1e-300)
+            .withHelp(
+                QT_TRANSLATE_NOOP("bimesh.edit", "Isotropic: the edge length wanted (1% of the diagonal by default)")),
+        ParamSpec::integer("levels", QT_TRANSLATE_NOOP("bimesh.edit", "Subdivision levels"), 1, 1, 5)
+            .withHelp(QT_TRANSLATE_NOOP("bimesh.edit", "Loop: how many times to subdivide")),
+        ParamSpec::real("min_angle", QT_TRANSLATE_NOOP("bimesh.edit", "Smallest angle wanted"), 30.0, 0.0, 35.0)
             .withUnit("°")
-            .withHelp(TR("Isotropic: the angle repair after remeshing aims at this; 0: no repair")),
-        ParamSpec::real("max_angle", TR("Largest angle wanted"), 120.0, 90.0, 180.0).withUnit("°").asAdvanced(),
-        ParamSpec::real("feature_angle", TR("Feature angle"), 180.0, 0.0, 180.0)
+            .withHelp(QT_TRANSLATE_NOOP("bimesh.edit",
+                                        "Isotropic: the angle repair after remeshing aims at this; 0: no repair")),
+        ParamSpec::real("max_angle", QT_TRANSLATE_NOOP("bimesh.edit", "Largest angle wanted"), 120.0, 90.0, 180.0)
             .withUnit("°")
-            .withHelp(TR("Edges where the surface turns more than this are kept as creases; 180: none")),
-        ParamSpec::integer("iterations", TR("Iterations"), 6, 1, 50).asAdvanced()};
+            .asAdvanced(),
+        ParamSpec::real("feature_angle", QT_TRANSLATE_NOOP("bimesh.edit", "Feature angle"), 180.0, 0.0, 180.0)
+            .withUnit("°")
+            .withHelp(QT_TRANSLATE_NOOP("bimesh.edit",
+                                        "Edges where the surface turns more than this are kept as creases; 180: none")),
+        ParamSpec::integer("iterations", QT_TRANSLATE_NOOP("bimesh.edit", "Iterations"), 6, 1, 50).asAdvanced()};
   }
   const StageInfo& info() const override { return info_; }
 
@@ -85,43 +97,59 @@ public:
     info_.id = "surface.coarsen";
     info_.version = "1.0.0";
     info_.translationContext = kTranslationContext;
-    info_.title = TR("Coarsen surface");
-    info_.category = TR("Surface");
-    info_.help = TR("Makes the triangles larger: quality-constrained decimation (OpenMesh's Decimater: quadric error "
-                    "order, bounds on the normal deviation, the aspect ratio, the distance to the input and the "
-                    "smallest angle, then angle repair on the input's surface), or isotropic remeshing to a longer "
-                    "edge. Down to a face count, or as far as the bounds allow. Works on the whole surface (a face selection "
-                    "is not supported yet).");
-    info_.inputs = {{"surface", kinds(DataKind::Surface), TR("Surface"), TR("The surface to coarsen"), false}};
-    info_.outputs = {{"surface", kinds(DataKind::Surface), TR("Surface"), "", false}};
+    info_.title = QT_TRANSLATE_NOOP("bimesh.edit", "Coarsen surface");
+    info_.category = QT_TRANSLATE_NOOP("bimesh.edit", "Surface");
+    info_.help = QT_TRANSLATE_NOOP(
+        "bimesh.edit",
+        "Makes the triangles larger: quality-constrained decimation (OpenMesh's Decimater: quadric error "
+        "order, bounds on the normal deviation, the aspect ratio, the distance to the input and the "
+        "smallest angle, then angle repair on the input's surface), or isotropic remeshing to a longer "
+        "edge. Down to a face count, or as far as the bounds allow. Works on the whole surface (a face selection "
+        "is not supported yet).");
+    info_.inputs = {{"surface", kinds(DataKind::Surface), QT_TRANSLATE_NOOP("bimesh.edit", "Surface"),
+                     QT_TRANSLATE_NOOP("bimesh.edit", "The surface to coarsen"), false}};
+    info_.outputs = {{"surface", kinds(DataKind::Surface), QT_TRANSLATE_NOOP("bimesh.edit", "Surface"), "", false}};
     info_.params = {
-        ParamSpec::choice("method", TR("Method"), "decimate",
-                          {{"decimate", TR("Decimation"), TR("Edge collapses in quadric error order, within the bounds")},
-                           {"isotropic", TR("Isotropic remeshing"), TR("To a longer edge, on the input's surface")}}),
-        ParamSpec::integer("target_faces", TR("Target faces"), 0, 0, 1000000000)
-            .withHelp(TR("Faces wanted in the result; 0: decimate as far as the bounds allow, or remesh to the target "
-                         "edge length")),
-        ParamSpec::length("target_edge", TR("Target edge length"), Length{0.0, false})
-            .withHelp(TR("Isotropic without a face count: the edge length wanted")),
-        ParamSpec::length("max_error", TR("Largest error"), Length{0.005, true})
-            .withHelp(TR("No point of the input may end farther than this from the result (0.5% of the diagonal by "
-                         "default; 0: no bound)")),
-        ParamSpec::real("min_angle", TR("Smallest angle"), 20.0, 0.0, 35.0)
+        ParamSpec::choice(
+            "method", QT_TRANSLATE_NOOP("bimesh.edit", "Method"), "decimate",
+            {{"decimate", QT_TRANSLATE_NOOP("bimesh.edit", "Decimation"),
+              QT_TRANSLATE_NOOP("bimesh.edit", "Edge collapses in quadric error order, within the bounds")},
+             {"isotropic", QT_TRANSLATE_NOOP("bimesh.edit", "Isotropic remeshing"),
+              QT_TRANSLATE_NOOP("bimesh.edit", "To a longer edge, on the input's surface")}}),
+        ParamSpec::integer("target_faces", QT_TRANSLATE_NOOP("bimesh.edit", "Target faces"), 0, 0, 1000000000)
+            .withHelp(QT_TRANSLATE_NOOP(
+                "bimesh.edit",
+                "Faces wanted in the result; 0: decimate as far as the bounds allow, or remesh to the target "
+                "edge length")),
+        ParamSpec::length("target_edge", QT_TRANSLATE_NOOP("bimesh.edit", "Target edge length"), Length{0.0, false})
+            .withHelp(QT_TRANSLATE_NOOP("bimesh.edit", "Isotropic without a face count: the edge length wanted")),
+        ParamSpec::length("max_error", QT_TRANSLATE_NOOP("bimesh.edit", "Largest error"), Length{0.005, true})
+            .withHelp(QT_TRANSLATE_NOOP(
+                "bimesh.edit",
+                "No point of the input may end farther than this from the result (0.5% of the diagonal by "
+                "default; 0: no bound)")),
+        ParamSpec::real("min_angle", QT_TRANSLATE_NOOP("bimesh.edit", "Smallest angle"), 20.0, 0.0, 35.0)
             .withUnit("°")
-            .withHelp(TR("No collapse makes an angle smaller than this (or than what is there), and angles still below "
-                         "are repaired afterwards; 0: off")),
-        ParamSpec::real("max_normal_deviation", TR("Largest normal deviation"), 45.0, 1.0, 180.0)
+            .withHelp(QT_TRANSLATE_NOOP(
+                "bimesh.edit",
+                "No collapse makes an angle smaller than this (or than what is there), and angles still below "
+                "are repaired afterwards; 0: off")),
+        ParamSpec::real("max_normal_deviation", QT_TRANSLATE_NOOP("bimesh.edit", "Largest normal deviation"), 45.0, 1.0,
+                        180.0)
             .withUnit("°")
             .asAdvanced(),
-        ParamSpec::real("max_aspect_ratio", TR("Largest aspect ratio"), 5.0, 1.2, 1000.0)
-            .withHelp(TR("Longest edge over its height that no collapse may exceed (unless it improves a face)"))
+        ParamSpec::real("max_aspect_ratio", QT_TRANSLATE_NOOP("bimesh.edit", "Largest aspect ratio"), 5.0, 1.2, 1000.0)
+            .withHelp(QT_TRANSLATE_NOOP(
+                "bimesh.edit", "Longest edge over its height that no collapse may exceed (unless it improves a face)"))
             .asAdvanced(),
-        ParamSpec::real("feature_angle", TR("Feature angle"), 180.0, 0.0, 180.0)
+        ParamSpec::real("feature_angle", QT_TRANSLATE_NOOP("bimesh.edit", "Feature angle"), 180.0, 0.0, 180.0)
             .withUnit("°")
-            .withHelp(TR("Edges where the surface turns more than this are kept as creases; 180: none"))
+            .withHelp(QT_TRANSLATE_NOOP("bimesh.edit",
+                                        "Edges where the surface turns more than this are kept as creases; 180: none"))
             .asAdvanced(),
-        ParamSpec::boolean("measure", TR("Measure the error"), true)
-            .withHelp(TR("Report the Hausdorff distance between the result and the input"))
+        ParamSpec::boolean("measure", QT_TRANSLATE_NOOP("bimesh.edit", "Measure the error"), true)
+            .withHelp(
+                QT_TRANSLATE_NOOP("bimesh.edit", "Report the Hausdorff distance between the result and the input"))
             .asAdvanced()};
   }
   const StageInfo& info() const override { return info_; }

@@ -10,17 +10,21 @@
 namespace bimesh::edit {
 
 PortSpec selectionPort(const char* help) {
-  return {"selection", kinds(DataKind::Selection), TR("Face selection"), help, true};
+  return {"selection", kinds(DataKind::Selection), QT_TRANSLATE_NOOP("bimesh.edit", "Face selection"), help, true};
 }
 
 std::vector<ParamSpec> selectionParams() {
-  return {ParamSpec::string("faces", TR("Face ids"), "")
-              .withHelp(TR("Faces to work on by id, e.g. \"3 4 17 20-40\" or a JSON array; added to the selection input"))
-              .asAdvanced(),
-          ParamSpec::string("faces_file", TR("Face list file"), "")
-              .withHelp(TR("A text file of face ids (numbers and ranges, '#' comments) or a JSON array or "
-                           "{\"faces\": [...]}; added to the selection input"))
-              .asAdvanced()};
+  return {
+      ParamSpec::string("faces", QT_TRANSLATE_NOOP("bimesh.edit", "Face ids"), "")
+          .withHelp(QT_TRANSLATE_NOOP(
+              "bimesh.edit",
+              "Faces to work on by id, e.g. \"3 4 17 20-40\" or a JSON array; added to the selection input"))
+          .asAdvanced(),
+      ParamSpec::string("faces_file", QT_TRANSLATE_NOOP("bimesh.edit", "Face list file"), "")
+          .withHelp(QT_TRANSLATE_NOOP("bimesh.edit",
+                                      "A text file of face ids (numbers and ranges, '#' comments) or a JSON array or "
+                                      "{\"faces\": [...]}; added to the selection input"))
+          .asAdvanced()};
 }
 
 std::vector<char> selectedFaces(const StageInputs& inputs, const ParamSet& params, const SurfaceMesh& mesh) {

@@ -13,8 +13,6 @@ namespace {
 
 using namespace bimesh;
 
-#define TR(text) QT_TRANSLATE_NOOP("image.isosurface", text)
-
 std::string_view trimmed(std::string_view s) {
   while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.remove_prefix(1);
   while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.remove_suffix(1);
@@ -45,41 +43,61 @@ public:
   IsosurfaceStage() {
     info_.id = "image.isosurface";
     info_.version = "1.0.0";
-    info_.title = TR("Iso-surface of an image");
-    info_.category = TR("Image");
-    info_.help = TR("Extracts a closed, manifold, outward-oriented surface from a 3D image, in the image's physical "
-                    "coordinates (Å for maps, mm for medical images): the level set of a density map or scan, or the "
-                    "boundary of one or more labels of a segmentation. The image is padded, so surfaces that reach its "
-                    "border are closed there. Optional crop, downsampling, Gaussian smoothing, and region clean-up.");
-    info_.inputs = {{"image", kinds(DataKind::Image), TR("Image"), TR("A density map, scan or label image"), false}};
-    info_.outputs = {{"surface", kinds(DataKind::Surface), TR("Iso-surface"), "", false}};
+    info_.title = QT_TRANSLATE_NOOP("image.isosurface", "Iso-surface of an image");
+    info_.category = QT_TRANSLATE_NOOP("image.isosurface", "Image");
+    info_.help = QT_TRANSLATE_NOOP(
+        "image.isosurface",
+        "Extracts a closed, manifold, outward-oriented surface from a 3D image, in the image's physical "
+        "coordinates (Å for maps, mm for medical images): the level set of a density map or scan, or the "
+        "boundary of one or more labels of a segmentation. The image is padded, so surfaces that reach its "
+        "border are closed there. Optional crop, downsampling, Gaussian smoothing, and region clean-up.");
+    info_.inputs = {{"image", kinds(DataKind::Image), QT_TRANSLATE_NOOP("image.isosurface", "Image"),
+                     QT_TRANSLATE_NOOP("image.isosurface", "A density map, scan or label image"), false}};
+    info_.outputs = {
+        {"surface", kinds(DataKind::Surface), QT_TRANSLATE_NOOP("image.isosurface", "Iso-surface"), "", false}};
     info_.params = {
-        ParamSpec::string("level", TR("Level"), "auto")
-            .withHelp(TR("The iso-value: a number, 'auto' (the map header's recommended contour, 1.5 RMS above the mean "
-                         "for MRC maps, else Otsu's threshold) or 'otsu'. Inside is at or above the level. Ignored for "
-                         "label images unless given")),
-        ParamSpec::string("label", TR("Labels"), "")
-            .withHelp(TR("Labels whose union is the inside, e.g. 3 or 3,5-7. Empty: every non-zero label of a label "
-                         "image")),
-        ParamSpec::real("sigma", TR("Smoothing"), 0.0, 0.0, 100.0)
-            .withHelp(TR("Standard deviation of a Gaussian smoothing before extraction; 0 for none. For labels, the "
-                         "0/1 indicator is smoothed, which rounds off the voxel steps")),
-        ParamSpec::choice("sigma_unit", TR("Smoothing unit"), "voxels",
-                          {{"voxels", TR("Voxels"), ""}, {"physical", TR("Physical units"), TR("Å, mm: the image's unit")}}),
-        ParamSpec::string("crop", TR("Crop box"), "")
-            .withHelp(TR("Only this box of the image: xmin,ymin,zmin,xmax,ymax,zmax (inclusive); empty for all of it"))
+        ParamSpec::string("level", QT_TRANSLATE_NOOP("image.isosurface", "Level"), "auto")
+            .withHelp(QT_TRANSLATE_NOOP(
+                "image.isosurface",
+                "The iso-value: a number, 'auto' (the map header's recommended contour, 1.5 RMS above the mean "
+                "for MRC maps, else Otsu's threshold) or 'otsu'. Inside is at or above the level. Ignored for "
+                "label images unless given")),
+        ParamSpec::string("label", QT_TRANSLATE_NOOP("image.isosurface", "Labels"), "")
+            .withHelp(QT_TRANSLATE_NOOP(
+                "image.isosurface",
+                "Labels whose union is the inside, e.g. 3 or 3,5-7. Empty: every non-zero label of a label "
+                "image")),
+        ParamSpec::real("sigma", QT_TRANSLATE_NOOP("image.isosurface", "Smoothing"), 0.0, 0.0, 100.0)
+            .withHelp(QT_TRANSLATE_NOOP(
+                "image.isosurface",
+                "Standard deviation of a Gaussian smoothing before extraction; 0 for none. For labels, the "
+                "0/1 indicator is smoothed, which rounds off the voxel steps")),
+        ParamSpec::choice("sigma_unit", QT_TRANSLATE_NOOP("image.isosurface", "Smoothing unit"), "voxels",
+                          {{"voxels", QT_TRANSLATE_NOOP("image.isosurface", "Voxels"), ""},
+                           {"physical", QT_TRANSLATE_NOOP("image.isosurface", "Physical units"),
+                            QT_TRANSLATE_NOOP("image.isosurface", "Å, mm: the image's unit")}}),
+        ParamSpec::string("crop", QT_TRANSLATE_NOOP("image.isosurface", "Crop box"), "")
+            .withHelp(QT_TRANSLATE_NOOP(
+                "image.isosurface",
+                "Only this box of the image: xmin,ymin,zmin,xmax,ymax,zmax (inclusive); empty for all of it"))
             .asAdvanced(),
-        ParamSpec::choice("crop_unit", TR("Crop unit"), "voxels",
-                          {{"voxels", TR("Voxel indices"), ""}, {"physical", TR("Physical coordinates"), ""}})
+        ParamSpec::choice("crop_unit", QT_TRANSLATE_NOOP("image.isosurface", "Crop unit"), "voxels",
+                          {{"voxels", QT_TRANSLATE_NOOP("image.isosurface", "Voxel indices"), ""},
+                           {"physical", QT_TRANSLATE_NOOP("image.isosurface", "Physical coordinates"), ""}})
             .asAdvanced(),
-        ParamSpec::integer("downsample", TR("Downsample"), 1, 1, 16)
-            .withUnit(TR("voxels per voxel"))
-            .withHelp(TR("Averages blocks of this many voxels along each axis first: fewer, larger triangles")),
-        ParamSpec::choice("components", TR("Components"), "all",
-                          {{"all", TR("Keep all"), ""},
-                           {"largest", TR("Keep only the largest"), TR("The largest face-connected region inside")}}),
-        ParamSpec::boolean("fill_cavities", TR("Fill cavities"), false)
-            .withHelp(TR("Closed pockets of outside within the structure become inside, so no inner surfaces remain"))};
+        ParamSpec::integer("downsample", QT_TRANSLATE_NOOP("image.isosurface", "Downsample"), 1, 1, 16)
+            .withUnit(QT_TRANSLATE_NOOP("image.isosurface", "voxels per voxel"))
+            .withHelp(QT_TRANSLATE_NOOP(
+                "image.isosurface",
+                "Averages blocks of this many voxels along each axis first: fewer, larger triangles")),
+        ParamSpec::choice("components", QT_TRANSLATE_NOOP("image.isosurface", "Components"), "all",
+                          {{"all", QT_TRANSLATE_NOOP("image.isosurface", "Keep all"), ""},
+                           {"largest", QT_TRANSLATE_NOOP("image.isosurface", "Keep only the largest"),
+                            QT_TRANSLATE_NOOP("image.isosurface", "The largest face-connected region inside")}}),
+        ParamSpec::boolean("fill_cavities", QT_TRANSLATE_NOOP("image.isosurface", "Fill cavities"), false)
+            .withHelp(QT_TRANSLATE_NOOP(
+                "image.isosurface",
+                "Closed pockets of outside within the structure become inside, so no inner surfaces remain"))};
   }
   const StageInfo& info() const override { return info_; }
 

@@ -10,8 +10,6 @@ namespace {
 
 using namespace bimesh;
 
-#define TR(text) QT_TRANSLATE_NOOP("molecule.surface", text)
-
 std::vector<std::string> splitChains(const std::string& text) {
   std::vector<std::string> chains;
   std::string current;
@@ -31,47 +29,73 @@ public:
   MolecularSurfaceStage() {
     info_.id = "molecule.surface";
     info_.version = "1.0.0";
-    info_.title = TR("Molecular surface");
-    info_.category = TR("Molecule");
-    info_.help = TR("Makes a closed quality surface mesh of a molecule, in Å: the solvent excluded surface (where a "
-                    "rolling probe cannot reach: the usual molecular surface), the solvent accessible surface (traced "
-                    "by the probe's centre) or a smooth Gaussian (blobby) surface. The surface is extracted from a "
-                    "field on a grid, remeshed for good angles, and its vertices placed on the exact surface. Radii: "
-                    "the file's (PQR) when present, else Bondi's van der Waals radii.");
-    info_.inputs = {{"molecule", kinds(DataKind::Molecule), TR("Molecule"), TR("A structure read from PDB, PQR or mmCIF"), false}};
-    info_.outputs = {{"surface", kinds(DataKind::Surface), TR("Molecular surface"), "", false}};
+    info_.title = QT_TRANSLATE_NOOP("molecule.surface", "Molecular surface");
+    info_.category = QT_TRANSLATE_NOOP("molecule.surface", "Molecule");
+    info_.help = QT_TRANSLATE_NOOP(
+        "molecule.surface",
+        "Makes a closed quality surface mesh of a molecule, in Å: the solvent excluded surface (where a "
+        "rolling probe cannot reach: the usual molecular surface), the solvent accessible surface (traced "
+        "by the probe's centre) or a smooth Gaussian (blobby) surface. The surface is extracted from a "
+        "field on a grid, remeshed for good angles, and its vertices placed on the exact surface. Radii: "
+        "the file's (PQR) when present, else Bondi's van der Waals radii.");
+    info_.inputs = {{"molecule", kinds(DataKind::Molecule), QT_TRANSLATE_NOOP("molecule.surface", "Molecule"),
+                     QT_TRANSLATE_NOOP("molecule.surface", "A structure read from PDB, PQR or mmCIF"), false}};
+    info_.outputs = {
+        {"surface", kinds(DataKind::Surface), QT_TRANSLATE_NOOP("molecule.surface", "Molecular surface"), "", false}};
     info_.params = {
-        ParamSpec::choice("kind", TR("Surface"), "ses",
-                          {{"ses", TR("Solvent excluded (SES)"), TR("The molecular surface of Connolly and Richards")},
-                           {"sas", TR("Solvent accessible (SAS)"), TR("The atoms grown by the probe radius")},
-                           {"gaussian", TR("Gaussian"), TR("A smooth blobby surface through the atoms")}}),
-        ParamSpec::real("probe", TR("Probe radius"), 1.4, 0.0, 10.0)
+        ParamSpec::choice("kind", QT_TRANSLATE_NOOP("molecule.surface", "Surface"), "ses",
+                          {{"ses", QT_TRANSLATE_NOOP("molecule.surface", "Solvent excluded (SES)"),
+                            QT_TRANSLATE_NOOP("molecule.surface", "The molecular surface of Connolly and Richards")},
+                           {"sas", QT_TRANSLATE_NOOP("molecule.surface", "Solvent accessible (SAS)"),
+                            QT_TRANSLATE_NOOP("molecule.surface", "The atoms grown by the probe radius")},
+                           {"gaussian", QT_TRANSLATE_NOOP("molecule.surface", "Gaussian"),
+                            QT_TRANSLATE_NOOP("molecule.surface", "A smooth blobby surface through the atoms")}}),
+        ParamSpec::real("probe", QT_TRANSLATE_NOOP("molecule.surface", "Probe radius"), 1.4, 0.0, 10.0)
             .withUnit("Å")
-            .withHelp(TR("Radius of the solvent probe (1.4 Å: water); not used by the Gaussian surface")),
-        ParamSpec::real("resolution", TR("Grid spacing"), 0.5, 0.05, 5.0)
+            .withHelp(QT_TRANSLATE_NOOP(
+                "molecule.surface", "Radius of the solvent probe (1.4 Å: water); not used by the Gaussian surface")),
+        ParamSpec::real("resolution", QT_TRANSLATE_NOOP("molecule.surface", "Grid spacing"), 0.5, 0.05, 5.0)
             .withUnit("Å")
-            .withHelp(TR("Spacing of the grid the surface is extracted on, and the edge length of the mesh: smaller "
-                         "follows finer detail and gives more triangles")),
-        ParamSpec::real("blobbiness", TR("Blobbiness"), 2.0, 0.1, 20.0)
-            .withHelp(TR("Decay of the Gaussian surface's atom terms: larger stays closer to the atoms, smaller is "
-                         "smoother"))
+            .withHelp(QT_TRANSLATE_NOOP(
+                "molecule.surface",
+                "Spacing of the grid the surface is extracted on, and the edge length of the mesh: smaller "
+                "follows finer detail and gives more triangles")),
+        ParamSpec::real("blobbiness", QT_TRANSLATE_NOOP("molecule.surface", "Blobbiness"), 2.0, 0.1, 20.0)
+            .withHelp(QT_TRANSLATE_NOOP(
+                "molecule.surface",
+                "Decay of the Gaussian surface's atom terms: larger stays closer to the atoms, smaller is "
+                "smoother"))
             .asAdvanced(),
-        ParamSpec::choice("radii", TR("Radii"), "file",
-                          {{"file", TR("From the file, else Bondi"), TR("PQR files give a radius per atom")},
-                           {"bondi", TR("Bondi"), TR("Bondi's van der Waals radii by element for every atom")}}),
-        ParamSpec::boolean("hetero", TR("Hetero groups"), false)
-            .withHelp(TR("Include ligands, ions and other HETATM groups (water excepted)")),
-        ParamSpec::boolean("waters", TR("Waters"), false).withHelp(TR("Include water molecules")),
-        ParamSpec::boolean("hydrogens", TR("Hydrogens"), true).withHelp(TR("Include hydrogen atoms when the file has them")),
-        ParamSpec::string("chains", TR("Chains"), "").withHelp(TR("Only these chains, e.g. A,B; empty for all")),
-        ParamSpec::string("residues", TR("Residues"), "")
-            .withHelp(TR("Only these residue numbers, e.g. 1-120,130; empty for all")),
-        ParamSpec::boolean("cavities", TR("Inner cavities"), true)
-            .withHelp(TR("Keep the surfaces of voids inside the molecule (off: only the outer surface)")),
-        ParamSpec::boolean("improve", TR("Improve angles"), true)
-            .withHelp(TR("Smooth, remesh isotropically and repair angles after extraction")),
-        ParamSpec::real("min_angle", TR("Smallest angle wanted"), 25.0, 0.0, 35.0).withUnit("°").asAdvanced(),
-        ParamSpec::real("max_angle", TR("Largest angle wanted"), 120.0, 90.0, 180.0).withUnit("°").asAdvanced()};
+        ParamSpec::choice(
+            "radii", QT_TRANSLATE_NOOP("molecule.surface", "Radii"), "file",
+            {{"file", QT_TRANSLATE_NOOP("molecule.surface", "From the file, else Bondi"),
+              QT_TRANSLATE_NOOP("molecule.surface", "PQR files give a radius per atom")},
+             {"bondi", QT_TRANSLATE_NOOP("molecule.surface", "Bondi"),
+              QT_TRANSLATE_NOOP("molecule.surface", "Bondi's van der Waals radii by element for every atom")}}),
+        ParamSpec::boolean("hetero", QT_TRANSLATE_NOOP("molecule.surface", "Hetero groups"), false)
+            .withHelp(QT_TRANSLATE_NOOP("molecule.surface",
+                                        "Include ligands, ions and other HETATM groups (water excepted)")),
+        ParamSpec::boolean("waters", QT_TRANSLATE_NOOP("molecule.surface", "Waters"), false)
+            .withHelp(QT_TRANSLATE_NOOP("molecule.surface", "Include water molecules")),
+        ParamSpec::boolean("hydrogens", QT_TRANSLATE_NOOP("molecule.surface", "Hydrogens"), true)
+            .withHelp(QT_TRANSLATE_NOOP("molecule.surface", "Include hydrogen atoms when the file has them")),
+        ParamSpec::string("chains", QT_TRANSLATE_NOOP("molecule.surface", "Chains"), "")
+            .withHelp(QT_TRANSLATE_NOOP("molecule.surface", "Only these chains, e.g. A,B; empty for all")),
+        ParamSpec::string("residues", QT_TRANSLATE_NOOP("molecule.surface", "Residues"), "")
+            .withHelp(
+                QT_TRANSLATE_NOOP("molecule.surface", "Only these residue numbers, e.g. 1-120,130; empty for all")),
+        ParamSpec::boolean("cavities", QT_TRANSLATE_NOOP("molecule.surface", "Inner cavities"), true)
+            .withHelp(QT_TRANSLATE_NOOP(
+                "molecule.surface", "Keep the surfaces of voids inside the molecule (off: only the outer surface)")),
+        ParamSpec::boolean("improve", QT_TRANSLATE_NOOP("molecule.surface", "Improve angles"), true)
+            .withHelp(QT_TRANSLATE_NOOP("molecule.surface",
+                                        "Smooth, remesh isotropically and repair angles after extraction")),
+        ParamSpec::real("min_angle", QT_TRANSLATE_NOOP("molecule.surface", "Smallest angle wanted"), 25.0, 0.0, 35.0)
+            .withUnit("°")
+            .asAdvanced(),
+        ParamSpec::real("max_angle", QT_TRANSLATE_NOOP("molecule.surface", "Largest angle wanted"), 120.0, 90.0, 180.0)
+            .withUnit("°")
+            .asAdvanced()};
   }
   const StageInfo& info() const override { return info_; }
 

@@ -8,51 +8,72 @@ namespace {
 
 using namespace bimesh;
 
-#define TR(text) QT_TRANSLATE_NOOP("surface.remesh", text)
-
 class RemeshStage : public Stage {
 public:
   RemeshStage() {
     info_.id = "surface.remesh";
     info_.version = "1.0.0";
-    info_.title = TR("Remesh surface");
-    info_.category = TR("Surface");
-    info_.help = TR("Regenerates a surface as a closed, manifold, outward-oriented quality mesh: signed distance on "
-                    "a cubic grid (inside from the generalized winding number, so self-intersections, small holes "
-                    "and flipped triangles do no harm), marching cubes with snapping of cut points near grid nodes, "
-                    "angle-safe normal-based smoothing, then isotropic remeshing and an angle repair pass on the "
-                    "smoothed surface.");
-    info_.inputs = {{"surface", kinds(DataKind::Surface), TR("Surface"), TR("The surface to regenerate, however noisy"), false}};
-    info_.outputs = {{"surface", kinds(DataKind::Surface), TR("Remeshed surface"), "", false}};
+    info_.title = QT_TRANSLATE_NOOP("surface.remesh", "Remesh surface");
+    info_.category = QT_TRANSLATE_NOOP("surface.remesh", "Surface");
+    info_.help = QT_TRANSLATE_NOOP(
+        "surface.remesh",
+        "Regenerates a surface as a closed, manifold, outward-oriented quality mesh: signed distance on "
+        "a cubic grid (inside from the generalized winding number, so self-intersections, small holes "
+        "and flipped triangles do no harm), marching cubes with snapping of cut points near grid nodes, "
+        "angle-safe normal-based smoothing, then isotropic remeshing and an angle repair pass on the "
+        "smoothed surface.");
+    info_.inputs = {{"surface", kinds(DataKind::Surface), QT_TRANSLATE_NOOP("surface.remesh", "Surface"),
+                     QT_TRANSLATE_NOOP("surface.remesh", "The surface to regenerate, however noisy"), false}};
+    info_.outputs = {
+        {"surface", kinds(DataKind::Surface), QT_TRANSLATE_NOOP("surface.remesh", "Remeshed surface"), "", false}};
     info_.params = {
-        ParamSpec::integer("resolution", TR("Resolution"), 128, 8, 1024)
-            .withUnit(TR("cells"))
-            .withHelp(TR("Grid cells along the longest side of the bounding box: finer captures thinner features "
-                         "and gives more triangles")),
-        ParamSpec::length("cell_size", TR("Cell size"), Length{0.0, false})
-            .withHelp(TR("Grid cell size; overrides the resolution when above 0 (write 0.5% for half a percent of "
-                         "the diagonal)"))
+        ParamSpec::integer("resolution", QT_TRANSLATE_NOOP("surface.remesh", "Resolution"), 128, 8, 1024)
+            .withUnit(QT_TRANSLATE_NOOP("surface.remesh", "cells"))
+            .withHelp(QT_TRANSLATE_NOOP(
+                "surface.remesh",
+                "Grid cells along the longest side of the bounding box: finer captures thinner features "
+                "and gives more triangles")),
+        ParamSpec::length("cell_size", QT_TRANSLATE_NOOP("surface.remesh", "Cell size"), Length{0.0, false})
+            .withHelp(QT_TRANSLATE_NOOP(
+                "surface.remesh",
+                "Grid cell size; overrides the resolution when above 0 (write 0.5% for half a percent of "
+                "the diagonal)"))
             .asAdvanced(),
-        ParamSpec::real("delta", TR("Snapping distance"), 0.2, 0.0, 0.45)
-            .withUnit(TR("of a cell"))
-            .withHelp(TR("Cut points closer than this share of a cell edge to a grid node move onto the node: larger "
-                         "removes more skinny triangles but makes the surface bumpier before smoothing")),
-        ParamSpec::integer("smoothing_iterations", TR("Smoothing iterations"), 10, 0, 200)
-            .withHelp(TR("Normal-based smoothing steps; a move is taken only if it keeps the fan valid and does not "
-                         "lower its smallest angle")),
-        ParamSpec::boolean("improve", TR("Improve angles"), true)
-            .withHelp(TR("After the paper's pipeline: isotropic remeshing and an angle repair pass that keep the "
-                         "surface on the smoothed shape")),
-        ParamSpec::real("min_angle", TR("Smallest angle wanted"), 25.0, 0.0, 35.0).withUnit("°").asAdvanced(),
-        ParamSpec::real("max_angle", TR("Largest angle wanted"), 120.0, 90.0, 180.0).withUnit("°").asAdvanced(),
-        ParamSpec::length("target_edge", TR("Target edge length"), Length{0.0, false})
-            .withHelp(TR("Edge length of the isotropic remeshing; 0 uses the cell size"))
+        ParamSpec::real("delta", QT_TRANSLATE_NOOP("surface.remesh", "Snapping distance"), 0.2, 0.0, 0.45)
+            .withUnit(QT_TRANSLATE_NOOP("surface.remesh", "of a cell"))
+            .withHelp(QT_TRANSLATE_NOOP(
+                "surface.remesh",
+                "Cut points closer than this share of a cell edge to a grid node move onto the node: larger "
+                "removes more skinny triangles but makes the surface bumpier before smoothing")),
+        ParamSpec::integer("smoothing_iterations", QT_TRANSLATE_NOOP("surface.remesh", "Smoothing iterations"), 10, 0,
+                           200)
+            .withHelp(QT_TRANSLATE_NOOP(
+                "surface.remesh",
+                "Normal-based smoothing steps; a move is taken only if it keeps the fan valid and does not "
+                "lower its smallest angle")),
+        ParamSpec::boolean("improve", QT_TRANSLATE_NOOP("surface.remesh", "Improve angles"), true)
+            .withHelp(QT_TRANSLATE_NOOP(
+                "surface.remesh",
+                "After the paper's pipeline: isotropic remeshing and an angle repair pass that keep the "
+                "surface on the smoothed shape")),
+        ParamSpec::real("min_angle", QT_TRANSLATE_NOOP("surface.remesh", "Smallest angle wanted"), 25.0, 0.0, 35.0)
+            .withUnit("°")
             .asAdvanced(),
-        ParamSpec::choice("components", TR("Components"), "all",
-                          {{"all", TR("Keep all"), ""}, {"largest", TR("Keep only the largest"), ""}})
-            .withHelp(TR("Keep every closed part of the result, or only the largest one")),
-        ParamSpec::boolean("measure", TR("Measure accuracy"), true)
-            .withHelp(TR("Report the Hausdorff distance to the input and the volume ratio"))
+        ParamSpec::real("max_angle", QT_TRANSLATE_NOOP("surface.remesh", "Largest angle wanted"), 120.0, 90.0, 180.0)
+            .withUnit("°")
+            .asAdvanced(),
+        ParamSpec::length("target_edge", QT_TRANSLATE_NOOP("surface.remesh", "Target edge length"), Length{0.0, false})
+            .withHelp(
+                QT_TRANSLATE_NOOP("surface.remesh", "Edge length of the isotropic remeshing; 0 uses the cell size"))
+            .asAdvanced(),
+        ParamSpec::choice("components", QT_TRANSLATE_NOOP("surface.remesh", "Components"), "all",
+                          {{"all", QT_TRANSLATE_NOOP("surface.remesh", "Keep all"), ""},
+                           {"largest", QT_TRANSLATE_NOOP("surface.remesh", "Keep only the largest"), ""}})
+            .withHelp(
+                QT_TRANSLATE_NOOP("surface.remesh", "Keep every closed part of the result, or only the largest one")),
+        ParamSpec::boolean("measure", QT_TRANSLATE_NOOP("surface.remesh", "Measure accuracy"), true)
+            .withHelp(
+                QT_TRANSLATE_NOOP("surface.remesh", "Report the Hausdorff distance to the input and the volume ratio"))
             .asAdvanced()};
   }
   const StageInfo& info() const override { return info_; }
