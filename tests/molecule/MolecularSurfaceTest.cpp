@@ -264,7 +264,14 @@ TEST(MolecularSurface, EveryMoleculeOfSharedDataGivesClosedSurfaces) {
     auto molecule = readFile(data / "molecule" / name).data.get<Molecule>();
     ASSERT_TRUE(molecule);
     const SelectedAtoms atoms = selectAtoms(*molecule, {});
-    for (auto kind : {MolecularSurfaceKind::SolventExcluded, MolecularSurfaceKind::SolventAccessible, MolecularSurfaceKind::Gaussian})
-      check(surface(atoms.spheres, kind, 0.6).mesh);
+    for (auto kind : {MolecularSurfaceKind::SolventExcluded, MolecularSurfaceKind::SolventAccessible, MolecularSurfaceKind::Gaussian}) {
+      const SurfaceQuality q = check(surface(atoms.spheres, kind, 0.6).mesh);
+      // The excluded surface is smooth but for its cusps: the final projection onto it must not
+      // undo the angle repair there.
+      if (kind == MolecularSurfaceKind::SolventExcluded) {
+        EXPECT_GE(q.minAngle, 25.0);
+        EXPECT_LE(q.maxAngle, 120.0);
+      }
+    }
   }
 }

@@ -132,7 +132,8 @@ ScalarGrid makeGrid(const std::vector<Sphere>& spheres, double margin, double h)
 }
 
 // Keeps the connected components of the triangles for which keep(enclosed volume) holds;
-// returns how many were dropped. Points are kept (unused ones are harmless to the mesh builder).
+// returns how many were dropped. Points no kept triangle uses go too (they would be isolated
+// vertices of the mesh).
 template <class Keep>
 std::size_t keepComponents(TriangleArrays& a, Keep&& keep) {
   util::UnionFind parts(a.points.size());
@@ -155,39 +156,71 @@ std::size_t keepComponents(TriangleArrays& a, Keep&& keep) {
     a.triangles[kept++] = t;
   }
   a.triangles.resize(kept);
-  return std::size_t(std::count(dropped.begin(), dropped.end(), 1));
+  const std::size_t droppedParts = std::size_t(std::count(dropped.begin(), dropped.end(), 1));
+  if (droppedParts == 0) return 0;
+  std::vector<std::int32_t> renumbered(a.points.size(), -1);
+  std::vector<Vec3> usedPoints;
+  for (Triangle& t : a.triangles)
+    for (auto& corner : t) {
+      if (renumbered[corner] < 0) {
+        renumbered[corner] = std::int32_t(usedPoints.size());
+        usedPoints.push_back(a.points[corner]);
+      }
+      corner = renumbered[corner];
+    }
+  a.points = std::move(usedPoints);
+  return droppedParts;
 }
 
-// Moves every vertex onto the exact surface; moves that would turn a triangle over are undone.
+// Moves every vertex onto the exact surface. Moves that would turn a triangle over, or push one
+// of its angles past [minAngle, maxAngle] where it was not already worse, are undone: near the
+// cusps and tight creases of the exact surface such vertices stay on the (half-cell close)
+// improved surface instead.
 template <class Project>
-std::size_t projectOntoSurface(SurfaceMesh& mesh, Project&& project) {
+std::size_t projectOntoSurface(SurfaceMesh& mesh, Project&& project, double minAngle = 0, double maxAngle = 180) {
   std::vector<SurfaceMesh::Point> before(mesh.n_vertices());
   for (auto v : mesh.vertices()) before[v.idx()] = mesh.point(v);
   std::vector<Vec3> target(mesh.n_vertices());
   tbb::parallel_for(std::size_t(0), mesh.n_vertices(), [&](std::size_t n) {
     target[n] = project(SurfaceMesh::toVec(before[n]));
   });
-  std::vector<Vec3> normalBefore(mesh.n_faces());
-  auto normalOf = [&](SurfaceMesh::FaceHandle f) {
+  struct Shape {
+    Vec3 normal;
+    double minAngle, maxAngle;
+  };
+  auto shapeOf = [&](SurfaceMesh::FaceHandle f) {
     auto fv = mesh.cfv_iter(f);
     const Vec3 a = mesh.position(*fv), b = mesh.position(*++fv), c = mesh.position(*++fv);
-    return Vec3((b - a).cross(c - a));
+    const auto angles = triangleAngles(a, b, c);
+    return Shape{(b - a).cross(c - a), *std::min_element(angles.begin(), angles.end()),
+                 *std::max_element(angles.begin(), angles.end())};
   };
-  for (auto f : mesh.faces()) normalBefore[f.idx()] = normalOf(f);
+  std::vector<Shape> shapeBefore(mesh.n_faces());
+  for (auto f : mesh.faces()) shapeBefore[f.idx()] = shapeOf(f);
   for (auto v : mesh.vertices())
     if (target[v.idx()].allFinite()) mesh.set_point(v, SurfaceMesh::toPoint(target[v.idx()]));
+  auto spoiled = [&](SurfaceMesh::FaceHandle f) {
+    const Shape& was = shapeBefore[f.idx()];
+    const Shape now = shapeOf(f);
+    if (now.normal.dot(was.normal) <= 0) return true;
+    return (now.minAngle < minAngle && now.minAngle < was.minAngle) || (now.maxAngle > maxAngle && now.maxAngle > was.maxAngle);
+  };
+  // Undoing a move can spoil a neighbour that kept its own: repeat until nothing changes (at
+  // worst every vertex is back where it was).
   std::size_t reverted = 0;
-  for (int pass = 0; pass < 4; ++pass) {
+  for (int pass = 0; pass < 16; ++pass) {
     std::vector<SurfaceMesh::VertexHandle> undo;
     for (auto f : mesh.faces())
-      if (normalOf(f).dot(normalBefore[f.idx()]) <= 0)
+      if (spoiled(f))
         for (auto v : mesh.fv_range(f)) undo.push_back(v);
-    if (undo.empty()) break;
+    std::size_t changed = 0;
     for (auto v : undo)
       if (mesh.point(v) != before[v.idx()]) {
         mesh.set_point(v, before[v.idx()]);
-        ++reverted;
+        ++changed;
       }
+    if (changed == 0) break;
+    reverted += changed;
   }
   return reverted;
 }
@@ -386,7 +419,7 @@ MolecularSurfaceResult molecularSurface(const std::vector<Sphere>& atoms, const 
     metrics.set("repair.passes", rr.passes);
     timer.lap("angle_repair");
     progress.report(0.88, "projecting onto the exact surface");
-    reverted += projectOntoSurface(mesh, onSurface);
+    reverted += projectOntoSurface(mesh, onSurface, o.minAngle, o.maxAngle);
     improveByFlips(mesh);  // flips keep the vertices on the surface
     timer.lap("projection");
   }
