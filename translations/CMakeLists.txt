@@ -1,7 +1,9 @@
 # Translations of bimesh studio: the GUI's tr() strings and the stage texts the plugins mark with
-# QT_TRANSLATE_NOOP(stage id, ...). `cmake --build build --target bimesh_studio_lupdate` updates
-# the .ts files from the sources; lrelease builds bin/translations/bimesh_<lang>.qm, which
-# bimesh-studio loads for the system locale (installed: share/bimesh/translations).
+# QT_TRANSLATE_NOOP(stage id or StageInfo::translationContext, ...), spelled out at every text:
+# lupdate does not expand macros, so a wrapper macro would hide them (the check below fails on one).
+# `cmake --build build --target bimesh_studio_lupdate` updates the .ts files from the sources;
+# lrelease builds bin/translations/bimesh_<lang>.qm, which bimesh-studio loads for the language
+# chosen in its settings or else the system locale (installed: share/bimesh/translations).
 file(GLOB_RECURSE _tr_sources CONFIGURE_DEPENDS
   "${PROJECT_SOURCE_DIR}/app/studio/*.cpp" "${PROJECT_SOURCE_DIR}/app/studio/*.h"
   "${PROJECT_SOURCE_DIR}/plugins/*.cpp" "${PROJECT_SOURCE_DIR}/plugins/*.h")

@@ -89,6 +89,577 @@
     </message>
 </context>
 <context>
+    <name>bimesh.edit</name>
+    <message>
+        <source>Delete faces</source>
+        <translation>Flächen löschen</translation>
+    </message>
+    <message>
+        <source>Surface</source>
+        <translation>Oberfläche</translation>
+    </message>
+    <message>
+        <source>Deletes a face selection, or faces chosen by rules: facing towards (or away from) a direction, outside a box, or in parts smaller than a number of faces or a share of the area (applied last, so debris left by the other rules goes too). Vertices left without faces are removed and a vertex where the remaining faces meet only at a point is split, so a manifold stays one.</source>
+        <translation>Löscht eine Flächenauswahl oder nach Regeln gewählte Flächen: einer Richtung zugewandt (oder abgewandt), außerhalb eines Quaders oder in Teilen mit weniger Flächen als eine Anzahl oder kleiner als ein Anteil der Fläche (zuletzt angewandt, sodass auch Reste der anderen Regeln verschwinden). Knoten ohne Flächen werden entfernt, und ein Knoten, an dem sich die verbleibenden Flächen nur in einem Punkt berühren, wird aufgetrennt, sodass eine Mannigfaltigkeit eine bleibt.</translation>
+    </message>
+    <message>
+        <source>The surface to delete faces from</source>
+        <translation>Die Oberfläche, aus der Flächen gelöscht werden</translation>
+    </message>
+    <message>
+        <source>Faces to delete</source>
+        <translation>Zu löschende Flächen</translation>
+    </message>
+    <message>
+        <source>Delete by facing</source>
+        <translation>Nach Ausrichtung löschen</translation>
+    </message>
+    <message>
+        <source>Off</source>
+        <translation>Aus</translation>
+    </message>
+    <message>
+        <source>Facing the direction</source>
+        <translation>Der Richtung zugewandt</translation>
+    </message>
+    <message>
+        <source>Faces whose normal is within the angle of it</source>
+        <translation>Flächen, deren Normale innerhalb des Winkels zu ihr liegt</translation>
+    </message>
+    <message>
+        <source>Not facing the direction</source>
+        <translation>Der Richtung nicht zugewandt</translation>
+    </message>
+    <message>
+        <source>Faces whose normal deviates by more</source>
+        <translation>Flächen, deren Normale stärker abweicht</translation>
+    </message>
+    <message>
+        <source>Direction</source>
+        <translation>Richtung</translation>
+    </message>
+    <message>
+        <source>x,y,z of the direction faces are compared with</source>
+        <translation>x,y,z der Richtung, mit der die Flächen verglichen werden</translation>
+    </message>
+    <message>
+        <source>Angle</source>
+        <translation>Winkel</translation>
+    </message>
+    <message>
+        <source>Box minimum</source>
+        <translation>Quader-Minimum</translation>
+    </message>
+    <message>
+        <source>x,y,z of the lowest corner of the box to keep; faces whose centre is outside are deleted</source>
+        <translation>x,y,z der unteren Ecke des zu behaltenden Quaders; Flächen, deren Mittelpunkt außerhalb liegt, werden gelöscht</translation>
+    </message>
+    <message>
+        <source>Box maximum</source>
+        <translation>Quader-Maximum</translation>
+    </message>
+    <message>
+        <source>x,y,z of the highest corner of the box to keep</source>
+        <translation>x,y,z der oberen Ecke des zu behaltenden Quaders</translation>
+    </message>
+    <message>
+        <source>Smallest part</source>
+        <translation>Kleinster Teil</translation>
+    </message>
+    <message>
+        <source>faces</source>
+        <translation>Flächen</translation>
+    </message>
+    <message>
+        <source>Parts (connected through vertices) with fewer faces are deleted; 0: off</source>
+        <translation>Teile (über Knoten verbunden) mit weniger Flächen werden gelöscht; 0: aus</translation>
+    </message>
+    <message>
+        <source>Smallest part area</source>
+        <translation>Kleinste Teilfläche</translation>
+    </message>
+    <message>
+        <source>Parts with less than this share of the total area are deleted; 0: off</source>
+        <translation>Teile mit weniger als diesem Anteil an der Gesamtfläche werden gelöscht; 0: aus</translation>
+    </message>
+    <message>
+        <source>Fill holes</source>
+        <translation>Löcher füllen</translation>
+    </message>
+    <message>
+        <source>Closes border loops up to a size: a minimum-weight triangulation of each loop (smallest largest dihedral angle, then area, after Liepa), refined to the edge length around the hole, faired so that the patch continues the surface&apos;s curvature (minimum variation; a flat membrane where the surface meets the hole at a crease), remeshed and angle-repaired. A patch never repeats an edge of the surface, and one that would cross the surface is tried flatter and otherwise left out. Each hole is reported with what was done.</source>
+        <translation>Schließt Randschleifen bis zu einer Größe: eine Triangulierung minimalen Gewichts jeder Schleife (kleinster größter Diederwinkel, dann Fläche, nach Liepa), verfeinert auf die Kantenlänge um das Loch, geglättet (Fairing), sodass der Patch die Krümmung der Oberfläche fortsetzt (minimale Variation; eine flache Membran, wo die Oberfläche mit einem Knick auf das Loch trifft), neu vernetzt und mit reparierten Winkeln. Ein Patch wiederholt nie eine Kante der Oberfläche, und einer, der die Oberfläche schneiden würde, wird flacher versucht und sonst ausgelassen. Jedes Loch wird mit dem Ergebnis gemeldet.</translation>
+    </message>
+    <message>
+        <source>The surface with holes</source>
+        <translation>Die Oberfläche mit Löchern</translation>
+    </message>
+    <message>
+        <source>Largest hole</source>
+        <translation>Größtes Loch</translation>
+    </message>
+    <message>
+        <source>edges</source>
+        <translation>Kanten</translation>
+    </message>
+    <message>
+        <source>Loops with more border edges stay open (the triangulation takes the cube of this in time)</source>
+        <translation>Schleifen mit mehr Randkanten bleiben offen (die Triangulierung braucht die dritte Potenz davon an Zeit)</translation>
+    </message>
+    <message>
+        <source>Widest hole</source>
+        <translation>Weitestes Loch</translation>
+    </message>
+    <message>
+        <source>Loops whose bounding box diagonal is longer stay open; 0: any (write 10% for a tenth of the surface&apos;s diagonal)</source>
+        <translation>Schleifen mit längerer Diagonale des Begrenzungsquaders bleiben offen; 0: alle (10% für ein Zehntel der Diagonale der Oberfläche schreiben)</translation>
+    </message>
+    <message>
+        <source>Fairing</source>
+        <translation>Fairing</translation>
+    </message>
+    <message>
+        <source>Automatic</source>
+        <translation>Automatisch</translation>
+    </message>
+    <message>
+        <source>Minimum variation, or membrane where the surface meets the hole at a crease</source>
+        <translation>Minimale Variation, oder Membran, wo die Oberfläche mit einem Knick auf das Loch trifft</translation>
+    </message>
+    <message>
+        <source>Minimum variation</source>
+        <translation>Minimale Variation</translation>
+    </message>
+    <message>
+        <source>Continues the surface&apos;s curvature (tri-Laplacian)</source>
+        <translation>Setzt die Krümmung der Oberfläche fort (Tri-Laplace)</translation>
+    </message>
+    <message>
+        <source>Thin plate</source>
+        <translation>Dünne Platte</translation>
+    </message>
+    <message>
+        <source>Continues the surface&apos;s tangents (bi-Laplacian)</source>
+        <translation>Setzt die Tangenten der Oberfläche fort (Bi-Laplace)</translation>
+    </message>
+    <message>
+        <source>Membrane</source>
+        <translation>Membran</translation>
+    </message>
+    <message>
+        <source>The least-area patch on the border (Laplacian)</source>
+        <translation>Der Patch kleinster Fläche auf dem Rand (Laplace)</translation>
+    </message>
+    <message>
+        <source>None</source>
+        <translation>Keines</translation>
+    </message>
+    <message>
+        <source>The refined triangulation, flat</source>
+        <translation>Die verfeinerte Triangulierung, flach</translation>
+    </message>
+    <message>
+        <source>Refine</source>
+        <translation>Verfeinern</translation>
+    </message>
+    <message>
+        <source>Refine the patch to the edge length around the hole; off: the triangulation of the loop only</source>
+        <translation>Den Patch auf die Kantenlänge um das Loch verfeinern; aus: nur die Triangulierung der Schleife</translation>
+    </message>
+    <message>
+        <source>Smallest angle wanted</source>
+        <translation>Gewünschter kleinster Winkel</translation>
+    </message>
+    <message>
+        <source>Largest angle wanted</source>
+        <translation>Gewünschter größter Winkel</translation>
+    </message>
+    <message>
+        <source>Crease angle</source>
+        <translation>Knickwinkel</translation>
+    </message>
+    <message>
+        <source>Automatic fairing: where the surface&apos;s faces along the hole stand steeper than this against the patch, the patch stays flat</source>
+        <translation>Automatisches Fairing: wo die Flächen der Oberfläche entlang des Lochs steiler als dieser Winkel zum Patch stehen, bleibt der Patch flach</translation>
+    </message>
+    <message>
+        <source>Avoid intersections</source>
+        <translation>Durchdringungen vermeiden</translation>
+    </message>
+    <message>
+        <source>Leave a hole open rather than fill it with a patch that crosses the surface</source>
+        <translation>Ein Loch lieber offen lassen, als es mit einem Patch zu füllen, der die Oberfläche schneidet</translation>
+    </message>
+    <message>
+        <source>Measure surface</source>
+        <translation>Oberfläche vermessen</translation>
+    </message>
+    <message>
+        <source>Quality</source>
+        <translation>Qualität</translation>
+    </message>
+    <message>
+        <source>The surface at a glance: area, enclosed volume, parts, genus, border loops, bounding box and the angle histograms, with the largest parts listed. For a tetrahedral mesh, its boundary surface. mesh.quality gives the element quality of tet meshes.</source>
+        <translation>Die Oberfläche auf einen Blick: Fläche, eingeschlossenes Volumen, Teile, Geschlecht, Randschleifen, Begrenzungsquader und die Winkelhistogramme, mit einer Liste der größten Teile. Bei einem Tetraedernetz seine Randoberfläche. mesh.quality liefert die Elementqualität von Tetraedernetzen.</translation>
+    </message>
+    <message>
+        <source>Mesh</source>
+        <translation>Netz</translation>
+    </message>
+    <message>
+        <source>The surface (or tet mesh) to measure</source>
+        <translation>Die zu vermessende Oberfläche (oder das Tetraedernetz)</translation>
+    </message>
+    <message>
+        <source>Parts listed</source>
+        <translation>Aufgeführte Teile</translation>
+    </message>
+    <message>
+        <source>How many of the largest parts to describe one by one</source>
+        <translation>Wie viele der größten Teile einzeln beschrieben werden</translation>
+    </message>
+    <message>
+        <source>Orient normals</source>
+        <translation>Normalen ausrichten</translation>
+    </message>
+    <message>
+        <source>Orients every part of the surface consistently (faces that run against their neighbours are turned) and turns each part so that its normals point out of it: by its signed volume when it is closed, by its generalized winding number just in front of and behind its faces when it has holes. Copies the reader made at non-manifold spots stay separate vertices.</source>
+        <translation>Richtet jeden Teil der Oberfläche einheitlich aus (Flächen, die gegen ihre Nachbarn laufen, werden umgedreht) und dreht jeden Teil so, dass seine Normalen nach außen zeigen: nach seinem vorzeichenbehafteten Volumen, wenn er geschlossen ist, nach seiner verallgemeinerten Umlaufzahl knapp vor und hinter seinen Flächen, wenn er Löcher hat. Kopien, die der Leser an nicht-mannigfaltigen Stellen angelegt hat, bleiben getrennte Knoten.</translation>
+    </message>
+    <message>
+        <source>The surface to orient</source>
+        <translation>Die auszurichtende Oberfläche</translation>
+    </message>
+    <message>
+        <source>Inside test</source>
+        <translation>Innen-Test</translation>
+    </message>
+    <message>
+        <source>Signed volume for closed parts, winding number for open ones</source>
+        <translation>Vorzeichenbehaftetes Volumen für geschlossene Teile, Umlaufzahl für offene</translation>
+    </message>
+    <message>
+        <source>Signed volume</source>
+        <translation>Vorzeichenbehaftetes Volumen</translation>
+    </message>
+    <message>
+        <source>Exact for closed parts</source>
+        <translation>Exakt für geschlossene Teile</translation>
+    </message>
+    <message>
+        <source>Winding number</source>
+        <translation>Umlaufzahl</translation>
+    </message>
+    <message>
+        <source>Robust to holes</source>
+        <translation>Robust gegen Löcher</translation>
+    </message>
+    <message>
+        <source>Normals</source>
+        <translation>Normalen</translation>
+    </message>
+    <message>
+        <source>Outward</source>
+        <translation>Nach außen</translation>
+    </message>
+    <message>
+        <source>Inward</source>
+        <translation>Nach innen</translation>
+    </message>
+    <message>
+        <source>Repair surface</source>
+        <translation>Oberfläche reparieren</translation>
+    </message>
+    <message>
+        <source>Cleans up a broken surface as the file holds it: merges near-duplicate vertices, drops faces that repeat another&apos;s vertices, pairs the faces around edges held by three or more into separate sheets (or removes the smallest), splits non-manifold vertices, collapses or flips zero-area faces away, removes vertices no face uses, orients every part outward and finds self-intersections. Faces a reader dropped because they referred to missing vertices are in the reader&apos;s warnings; the holes they left are reported here as border loops, for surface.fill_holes. Self-intersecting surfaces are best rebuilt with surface.remesh.</source>
+        <translation>Bereinigt eine defekte Oberfläche, wie die Datei sie enthält: verschmilzt nahezu doppelte Knoten, verwirft Flächen, die die Knoten einer anderen wiederholen, ordnet die Flächen um Kanten mit drei oder mehr Flächen paarweise getrennten Schichten zu (oder entfernt die kleinsten), trennt nicht-mannigfaltige Knoten auf, beseitigt Flächen ohne Flächeninhalt durch Kollaps oder Flip, entfernt Knoten ohne Flächen, richtet jeden Teil nach außen aus und findet Selbstdurchdringungen. Flächen, die ein Leser verworfen hat, weil sie auf fehlende Knoten verwiesen, stehen in den Warnungen des Lesers; die Löcher, die sie hinterlassen, werden hier als Randschleifen gemeldet, für surface.fill_holes. Sich selbst durchdringende Oberflächen baut man am besten mit surface.remesh neu auf.</translation>
+    </message>
+    <message>
+        <source>The surface to repair</source>
+        <translation>Die zu reparierende Oberfläche</translation>
+    </message>
+    <message>
+        <source>Merge distance</source>
+        <translation>Verschmelzungsabstand</translation>
+    </message>
+    <message>
+        <source>Vertices closer than this become one (0: only equal coordinates); the default is a millionth of the diagonal, 1e-4%</source>
+        <translation>Knoten, die näher beieinander liegen, werden zu einem (0: nur gleiche Koordinaten); Standard ist ein Millionstel der Diagonale, 1e-4%</translation>
+    </message>
+    <message>
+        <source>Non-manifold edges</source>
+        <translation>Nicht-mannigfaltige Kanten</translation>
+    </message>
+    <message>
+        <source>Split into sheets</source>
+        <translation>In Schichten auftrennen</translation>
+    </message>
+    <message>
+        <source>Faces around the edge are paired; the sheets are kept apart</source>
+        <translation>Die Flächen um die Kante werden gepaart; die Schichten bleiben getrennt</translation>
+    </message>
+    <message>
+        <source>Remove faces</source>
+        <translation>Flächen entfernen</translation>
+    </message>
+    <message>
+        <source>The smallest faces go until two are left</source>
+        <translation>Die kleinsten Flächen werden entfernt, bis zwei übrig sind</translation>
+    </message>
+    <message>
+        <source>Self-intersections</source>
+        <translation>Selbstdurchdringungen</translation>
+    </message>
+    <message>
+        <source>Report</source>
+        <translation>Melden</translation>
+    </message>
+    <message>
+        <source>Count them; surface.remesh rebuilds such surfaces robustly</source>
+        <translation>Sie zählen; surface.remesh baut solche Oberflächen robust neu auf</translation>
+    </message>
+    <message>
+        <source>Remove</source>
+        <translation>Entfernen</translation>
+    </message>
+    <message>
+        <source>Delete the faces involved; surface.fill_holes closes the holes</source>
+        <translation>Die beteiligten Flächen löschen; surface.fill_holes schließt die Löcher</translation>
+    </message>
+    <message>
+        <source>Ignore</source>
+        <translation>Ignorieren</translation>
+    </message>
+    <message>
+        <source>Do not look for them (faster)</source>
+        <translation>Nicht nach ihnen suchen (schneller)</translation>
+    </message>
+    <message>
+        <source>Orient outward</source>
+        <translation>Nach außen ausrichten</translation>
+    </message>
+    <message>
+        <source>Turn every part to face outward (otherwise only consistently)</source>
+        <translation>Jeden Teil nach außen drehen (sonst nur einheitlich ausrichten)</translation>
+    </message>
+    <message>
+        <source>Refine surface</source>
+        <translation>Oberfläche verfeinern</translation>
+    </message>
+    <message>
+        <source>Makes the triangles smaller: isotropic remeshing to a target edge length (split, collapse, flip, tangential relaxation, projection onto the input; then angle repair), or Loop subdivision of the whole surface. Works on the whole surface (a face selection is not supported yet).</source>
+        <translation>Verkleinert die Dreiecke: isotrope Neuvernetzung auf eine Ziel-Kantenlänge (Teilen, Kollabieren, Flippen, tangentiale Relaxation, Projektion auf die Eingabe; danach Winkelreparatur) oder Loop-Unterteilung der ganzen Oberfläche. Arbeitet auf der ganzen Oberfläche (eine Flächenauswahl wird noch nicht unterstützt).</translation>
+    </message>
+    <message>
+        <source>The surface to refine</source>
+        <translation>Die zu verfeinernde Oberfläche</translation>
+    </message>
+    <message>
+        <source>Method</source>
+        <translation>Verfahren</translation>
+    </message>
+    <message>
+        <source>Isotropic remeshing</source>
+        <translation>Isotrope Neuvernetzung</translation>
+    </message>
+    <message>
+        <source>To the target edge length, on the input&apos;s surface</source>
+        <translation>Auf die Ziel-Kantenlänge, auf der Oberfläche der Eingabe</translation>
+    </message>
+    <message>
+        <source>Loop subdivision</source>
+        <translation>Loop-Unterteilung</translation>
+    </message>
+    <message>
+        <source>Each level splits every triangle in four and smooths</source>
+        <translation>Jede Stufe teilt jedes Dreieck in vier und glättet</translation>
+    </message>
+    <message>
+        <source>Target edge length</source>
+        <translation>Ziel-Kantenlänge</translation>
+    </message>
+    <message>
+        <source>Isotropic: the edge length wanted (1% of the diagonal by default)</source>
+        <translation>Isotrop: die gewünschte Kantenlänge (standardmäßig 1% der Diagonale)</translation>
+    </message>
+    <message>
+        <source>Subdivision levels</source>
+        <translation>Unterteilungsstufen</translation>
+    </message>
+    <message>
+        <source>Loop: how many times to subdivide</source>
+        <translation>Loop: wie oft unterteilt wird</translation>
+    </message>
+    <message>
+        <source>Isotropic: the angle repair after remeshing aims at this; 0: no repair</source>
+        <translation>Isotrop: die Winkelreparatur nach der Neuvernetzung zielt darauf; 0: keine Reparatur</translation>
+    </message>
+    <message>
+        <source>Feature angle</source>
+        <translation>Merkmalswinkel</translation>
+    </message>
+    <message>
+        <source>Edges where the surface turns more than this are kept as creases; 180: none</source>
+        <translation>Kanten, an denen die Oberfläche stärker abknickt, bleiben als Knickkanten erhalten; 180: keine</translation>
+    </message>
+    <message>
+        <source>Iterations</source>
+        <translation>Iterationen</translation>
+    </message>
+    <message>
+        <source>Coarsen surface</source>
+        <translation>Oberfläche vergröbern</translation>
+    </message>
+    <message>
+        <source>Makes the triangles larger: quality-constrained decimation (OpenMesh&apos;s Decimater: quadric error order, bounds on the normal deviation, the aspect ratio, the distance to the input and the smallest angle, then angle repair on the input&apos;s surface), or isotropic remeshing to a longer edge. Down to a face count, or as far as the bounds allow. Works on the whole surface (a face selection is not supported yet).</source>
+        <translation>Vergrößert die Dreiecke: qualitätsbeschränkte Dezimierung (der Decimater von OpenMesh: Reihenfolge nach Quadrikfehler, Schranken für die Normalenabweichung, das Seitenverhältnis, den Abstand zur Eingabe und den kleinsten Winkel, danach Winkelreparatur auf der Oberfläche der Eingabe) oder isotrope Neuvernetzung auf eine längere Kante. Bis zu einer Flächenanzahl oder so weit die Schranken es zulassen. Arbeitet auf der ganzen Oberfläche (eine Flächenauswahl wird noch nicht unterstützt).</translation>
+    </message>
+    <message>
+        <source>The surface to coarsen</source>
+        <translation>Die zu vergröbernde Oberfläche</translation>
+    </message>
+    <message>
+        <source>Decimation</source>
+        <translation>Dezimierung</translation>
+    </message>
+    <message>
+        <source>Edge collapses in quadric error order, within the bounds</source>
+        <translation>Kantenkollapse in der Reihenfolge des Quadrikfehlers, innerhalb der Schranken</translation>
+    </message>
+    <message>
+        <source>To a longer edge, on the input&apos;s surface</source>
+        <translation>Auf eine längere Kante, auf der Oberfläche der Eingabe</translation>
+    </message>
+    <message>
+        <source>Target faces</source>
+        <translation>Ziel-Flächenanzahl</translation>
+    </message>
+    <message>
+        <source>Faces wanted in the result; 0: decimate as far as the bounds allow, or remesh to the target edge length</source>
+        <translation>Gewünschte Flächen im Ergebnis; 0: so weit dezimieren, wie die Schranken es zulassen, oder auf die Ziel-Kantenlänge neu vernetzen</translation>
+    </message>
+    <message>
+        <source>Isotropic without a face count: the edge length wanted</source>
+        <translation>Isotrop ohne Flächenanzahl: die gewünschte Kantenlänge</translation>
+    </message>
+    <message>
+        <source>Largest error</source>
+        <translation>Größter Fehler</translation>
+    </message>
+    <message>
+        <source>No point of the input may end farther than this from the result (0.5% of the diagonal by default; 0: no bound)</source>
+        <translation>Kein Punkt der Eingabe darf weiter als dies vom Ergebnis entfernt liegen (standardmäßig 0.5% der Diagonale; 0: keine Schranke)</translation>
+    </message>
+    <message>
+        <source>Smallest angle</source>
+        <translation>Kleinster Winkel</translation>
+    </message>
+    <message>
+        <source>No collapse makes an angle smaller than this (or than what is there), and angles still below are repaired afterwards; 0: off</source>
+        <translation>Kein Kollaps macht einen Winkel kleiner als diesen (oder als den vorhandenen), und Winkel, die noch darunter liegen, werden danach repariert; 0: aus</translation>
+    </message>
+    <message>
+        <source>Largest normal deviation</source>
+        <translation>Größte Normalenabweichung</translation>
+    </message>
+    <message>
+        <source>Largest aspect ratio</source>
+        <translation>Größtes Seitenverhältnis</translation>
+    </message>
+    <message>
+        <source>Longest edge over its height that no collapse may exceed (unless it improves a face)</source>
+        <translation>Längste Kante durch ihre Höhe, die kein Kollaps überschreiten darf (außer er verbessert eine Fläche)</translation>
+    </message>
+    <message>
+        <source>Measure the error</source>
+        <translation>Den Fehler messen</translation>
+    </message>
+    <message>
+        <source>Report the Hausdorff distance between the result and the input</source>
+        <translation>Den Hausdorff-Abstand zwischen Ergebnis und Eingabe melden</translation>
+    </message>
+    <message>
+        <source>Face selection</source>
+        <translation>Flächenauswahl</translation>
+    </message>
+    <message>
+        <source>Face ids</source>
+        <translation>Flächen-Ids</translation>
+    </message>
+    <message>
+        <source>Faces to work on by id, e.g. &quot;3 4 17 20-40&quot; or a JSON array; added to the selection input</source>
+        <translation>Zu bearbeitende Flächen nach Id, z. B. &quot;3 4 17 20-40&quot; oder ein JSON-Array; zur Auswahl-Eingabe hinzugefügt</translation>
+    </message>
+    <message>
+        <source>Face list file</source>
+        <translation>Flächenlisten-Datei</translation>
+    </message>
+    <message>
+        <source>A text file of face ids (numbers and ranges, &apos;#&apos; comments) or a JSON array or {&quot;faces&quot;: [...]}; added to the selection input</source>
+        <translation>Eine Textdatei mit Flächen-Ids (Zahlen und Bereiche, &apos;#&apos;-Kommentare) oder ein JSON-Array oder {&quot;faces&quot;: [...]}; zur Auswahl-Eingabe hinzugefügt</translation>
+    </message>
+    <message>
+        <source>Smooth surface</source>
+        <translation>Oberfläche glätten</translation>
+    </message>
+    <message>
+        <source>Feature-preserving smoothing: bilateral normal filtering (normals are averaged with neighbours that face alike, so sharp edges stay) with vertices moved to fit the filtered normals, or the angle-safe normal-based smoothing of the BIMoS paper. No move turns a triangle over; border vertices stay. Optionally restores the enclosed volume. With a face selection only its inner vertices move.</source>
+        <translation>Merkmalerhaltende Glättung: bilaterale Normalenfilterung (Normalen werden mit ähnlich ausgerichteten Nachbarn gemittelt, sodass scharfe Kanten bleiben), wobei die Knoten den gefilterten Normalen angepasst werden, oder die winkelsichere normalenbasierte Glättung aus dem BIMoS-Artikel. Keine Verschiebung klappt ein Dreieck um; Randknoten bleiben. Stellt auf Wunsch das eingeschlossene Volumen wieder her. Mit einer Flächenauswahl bewegen sich nur deren innere Knoten.</translation>
+    </message>
+    <message>
+        <source>The surface to smooth</source>
+        <translation>Die zu glättende Oberfläche</translation>
+    </message>
+    <message>
+        <source>The region to smooth; none: the whole surface</source>
+        <translation>Der zu glättende Bereich; keiner: die ganze Oberfläche</translation>
+    </message>
+    <message>
+        <source>Bilateral normal filtering</source>
+        <translation>Bilaterale Normalenfilterung</translation>
+    </message>
+    <message>
+        <source>Keeps sharp features</source>
+        <translation>Erhält scharfe Merkmale</translation>
+    </message>
+    <message>
+        <source>Normal-based (BIMoS)</source>
+        <translation>Normalenbasiert (BIMoS)</translation>
+    </message>
+    <message>
+        <source>Never lowers the smallest angle of a fan</source>
+        <translation>Verkleinert nie den kleinsten Winkel eines Fächers</translation>
+    </message>
+    <message>
+        <source>Normal range</source>
+        <translation>Normalenbereich</translation>
+    </message>
+    <message>
+        <source>Bilateral: how different two normals may be and still be averaged (|n1 - n2|); smaller keeps more features</source>
+        <translation>Bilateral: wie verschieden zwei Normalen sein dürfen, um noch gemittelt zu werden (|n1 - n2|); kleiner erhält mehr Merkmale</translation>
+    </message>
+    <message>
+        <source>Normal-based: normals of neighbouring faces further apart are not averaged</source>
+        <translation>Normalenbasiert: Normalen benachbarter Flächen, die weiter auseinander liegen, werden nicht gemittelt</translation>
+    </message>
+    <message>
+        <source>Keep angles</source>
+        <translation>Winkel erhalten</translation>
+    </message>
+    <message>
+        <source>Normal-based: refuse moves that lower the smallest angle of a fan</source>
+        <translation>Normalenbasiert: Verschiebungen ablehnen, die den kleinsten Winkel eines Fächers verkleinern</translation>
+    </message>
+    <message>
+        <source>Preserve volume</source>
+        <translation>Volumen erhalten</translation>
+    </message>
+    <message>
+        <source>Move the smoothed vertices along their normals afterwards until the enclosed volume is what it was</source>
+        <translation>Die geglätteten Knoten danach entlang ihrer Normalen verschieben, bis das eingeschlossene Volumen wieder das alte ist</translation>
+    </message>
+</context>
+<context>
     <name>bimesh::studio</name>
     <message>
         <source>Minimum dihedral angle</source>
@@ -1448,6 +2019,125 @@
     </message>
 </context>
 <context>
+    <name>image.isosurface</name>
+    <message>
+        <source>Iso-surface of an image</source>
+        <translation>Isofläche eines Bildes</translation>
+    </message>
+    <message>
+        <source>Image</source>
+        <translation>Bild</translation>
+    </message>
+    <message>
+        <source>Extracts a closed, manifold, outward-oriented surface from a 3D image, in the image&apos;s physical coordinates (Å for maps, mm for medical images): the level set of a density map or scan, or the boundary of one or more labels of a segmentation. The image is padded, so surfaces that reach its border are closed there. Optional crop, downsampling, Gaussian smoothing, and region clean-up.</source>
+        <translation>Extrahiert eine geschlossene, mannigfaltige, nach außen orientierte Oberfläche aus einem 3D-Bild, in den physikalischen Koordinaten des Bildes (Å für Dichtekarten, mm für medizinische Bilder): die Niveaufläche einer Dichtekarte oder eines Scans oder den Rand eines oder mehrerer Labels einer Segmentierung. Das Bild wird aufgefüllt, sodass Oberflächen, die seinen Rand erreichen, dort geschlossen werden. Optional Zuschneiden, Unterabtastung, Gauß-Glättung und Bereinigung der Regionen.</translation>
+    </message>
+    <message>
+        <source>A density map, scan or label image</source>
+        <translation>Eine Dichtekarte, ein Scan oder ein Labelbild</translation>
+    </message>
+    <message>
+        <source>Iso-surface</source>
+        <translation>Isofläche</translation>
+    </message>
+    <message>
+        <source>Level</source>
+        <translation>Isowert</translation>
+    </message>
+    <message>
+        <source>The iso-value: a number, &apos;auto&apos; (the map header&apos;s recommended contour, 1.5 RMS above the mean for MRC maps, else Otsu&apos;s threshold) or &apos;otsu&apos;. Inside is at or above the level. Ignored for label images unless given</source>
+        <translation>Der Isowert: eine Zahl, &apos;auto&apos; (die im Kopf der Karte empfohlene Kontur, bei MRC-Karten 1,5 RMS über dem Mittelwert, sonst der Otsu-Schwellenwert) oder &apos;otsu&apos;. Innen liegt bei oder über dem Wert. Bei Labelbildern ignoriert, außer er wird angegeben</translation>
+    </message>
+    <message>
+        <source>Labels</source>
+        <translation>Labels</translation>
+    </message>
+    <message>
+        <source>Labels whose union is the inside, e.g. 3 or 3,5-7. Empty: every non-zero label of a label image</source>
+        <translation>Labels, deren Vereinigung das Innere ist, z. B. 3 oder 3,5-7. Leer: jedes von null verschiedene Label eines Labelbildes</translation>
+    </message>
+    <message>
+        <source>Smoothing</source>
+        <translation>Glättung</translation>
+    </message>
+    <message>
+        <source>Standard deviation of a Gaussian smoothing before extraction; 0 for none. For labels, the 0/1 indicator is smoothed, which rounds off the voxel steps</source>
+        <translation>Standardabweichung einer Gauß-Glättung vor der Extraktion; 0 für keine. Bei Labels wird der 0/1-Indikator geglättet, was die Voxelstufen abrundet</translation>
+    </message>
+    <message>
+        <source>Smoothing unit</source>
+        <translation>Einheit der Glättung</translation>
+    </message>
+    <message>
+        <source>Voxels</source>
+        <translation>Voxel</translation>
+    </message>
+    <message>
+        <source>Physical units</source>
+        <translation>Physikalische Einheiten</translation>
+    </message>
+    <message>
+        <source>Å, mm: the image&apos;s unit</source>
+        <translation>Å, mm: die Einheit des Bildes</translation>
+    </message>
+    <message>
+        <source>Crop box</source>
+        <translation>Zuschnittquader</translation>
+    </message>
+    <message>
+        <source>Only this box of the image: xmin,ymin,zmin,xmax,ymax,zmax (inclusive); empty for all of it</source>
+        <translation>Nur dieser Quader des Bildes: xmin,ymin,zmin,xmax,ymax,zmax (einschließlich); leer für das ganze Bild</translation>
+    </message>
+    <message>
+        <source>Crop unit</source>
+        <translation>Einheit des Zuschnitts</translation>
+    </message>
+    <message>
+        <source>Voxel indices</source>
+        <translation>Voxelindizes</translation>
+    </message>
+    <message>
+        <source>Physical coordinates</source>
+        <translation>Physikalische Koordinaten</translation>
+    </message>
+    <message>
+        <source>Downsample</source>
+        <translation>Unterabtastung</translation>
+    </message>
+    <message>
+        <source>voxels per voxel</source>
+        <translation>Voxel pro Voxel</translation>
+    </message>
+    <message>
+        <source>Averages blocks of this many voxels along each axis first: fewer, larger triangles</source>
+        <translation>Mittelt zuerst Blöcke aus so vielen Voxeln entlang jeder Achse: weniger, größere Dreiecke</translation>
+    </message>
+    <message>
+        <source>Components</source>
+        <translation>Komponenten</translation>
+    </message>
+    <message>
+        <source>Keep all</source>
+        <translation>Alle behalten</translation>
+    </message>
+    <message>
+        <source>Keep only the largest</source>
+        <translation>Nur die größte behalten</translation>
+    </message>
+    <message>
+        <source>The largest face-connected region inside</source>
+        <translation>Die größte über Flächen zusammenhängende Region innen</translation>
+    </message>
+    <message>
+        <source>Fill cavities</source>
+        <translation>Hohlräume füllen</translation>
+    </message>
+    <message>
+        <source>Closed pockets of outside within the structure become inside, so no inner surfaces remain</source>
+        <translation>Abgeschlossene Taschen von Außenraum innerhalb der Struktur werden zu Innenraum, sodass keine inneren Oberflächen bleiben</translation>
+    </message>
+</context>
+<context>
     <name>main</name>
     <message>
         <source>Meshes or sessions to open</source>
@@ -1534,6 +2224,482 @@
     <message>
         <source>Also report angle histograms (10° and 1° bins) in the metrics</source>
         <translation>Auch Winkelhistogramme (Klassen von 10° und 1°) in den Messwerten ausgeben</translation>
+    </message>
+</context>
+<context>
+    <name>molecule.surface</name>
+    <message>
+        <source>Molecular surface</source>
+        <translation>Moleküloberfläche</translation>
+    </message>
+    <message>
+        <source>Molecule</source>
+        <translation>Molekül</translation>
+    </message>
+    <message>
+        <source>Makes a closed quality surface mesh of a molecule, in Å: the solvent excluded surface (where a rolling probe cannot reach: the usual molecular surface), the solvent accessible surface (traced by the probe&apos;s centre) or a smooth Gaussian (blobby) surface. The surface is extracted from a field on a grid, remeshed for good angles, and its vertices placed on the exact surface. Radii: the file&apos;s (PQR) when present, else Bondi&apos;s van der Waals radii.</source>
+        <translation>Erzeugt ein geschlossenes, hochwertiges Oberflächennetz eines Moleküls, in Å: die lösungsmittelausgeschlossene Oberfläche (wohin eine rollende Sonde nicht gelangt: die übliche Moleküloberfläche), die lösungsmittelzugängliche Oberfläche (vom Mittelpunkt der Sonde beschrieben) oder eine glatte Gauß-Oberfläche (Blobby-Oberfläche). Die Oberfläche wird aus einem Feld auf einem Gitter extrahiert, für gute Winkel neu vernetzt, und ihre Knoten werden auf die exakte Oberfläche gesetzt. Radien: die der Datei (PQR), falls vorhanden, sonst die Van-der-Waals-Radien nach Bondi.</translation>
+    </message>
+    <message>
+        <source>A structure read from PDB, PQR or mmCIF</source>
+        <translation>Eine aus PDB, PQR oder mmCIF gelesene Struktur</translation>
+    </message>
+    <message>
+        <source>Surface</source>
+        <translation>Oberflächenart</translation>
+    </message>
+    <message>
+        <source>Solvent excluded (SES)</source>
+        <translation>Lösungsmittelausgeschlossen (SES)</translation>
+    </message>
+    <message>
+        <source>The molecular surface of Connolly and Richards</source>
+        <translation>Die Moleküloberfläche nach Connolly und Richards</translation>
+    </message>
+    <message>
+        <source>Solvent accessible (SAS)</source>
+        <translation>Lösungsmittelzugänglich (SAS)</translation>
+    </message>
+    <message>
+        <source>The atoms grown by the probe radius</source>
+        <translation>Die um den Sondenradius vergrößerten Atome</translation>
+    </message>
+    <message>
+        <source>Gaussian</source>
+        <translation>Gauß</translation>
+    </message>
+    <message>
+        <source>A smooth blobby surface through the atoms</source>
+        <translation>Eine glatte, blobartige Oberfläche durch die Atome</translation>
+    </message>
+    <message>
+        <source>Probe radius</source>
+        <translation>Sondenradius</translation>
+    </message>
+    <message>
+        <source>Radius of the solvent probe (1.4 Å: water); not used by the Gaussian surface</source>
+        <translation>Radius der Lösungsmittelsonde (1,4 Å: Wasser); von der Gauß-Oberfläche nicht verwendet</translation>
+    </message>
+    <message>
+        <source>Grid spacing</source>
+        <translation>Gitterabstand</translation>
+    </message>
+    <message>
+        <source>Spacing of the grid the surface is extracted on, and the edge length of the mesh: smaller follows finer detail and gives more triangles</source>
+        <translation>Abstand des Gitters, auf dem die Oberfläche extrahiert wird, und die Kantenlänge des Netzes: kleiner folgt feineren Details und ergibt mehr Dreiecke</translation>
+    </message>
+    <message>
+        <source>Blobbiness</source>
+        <translation>Blobbiness</translation>
+    </message>
+    <message>
+        <source>Decay of the Gaussian surface&apos;s atom terms: larger stays closer to the atoms, smaller is smoother</source>
+        <translation>Abklingrate der Atomterme der Gauß-Oberfläche: größer bleibt näher an den Atomen, kleiner ist glatter</translation>
+    </message>
+    <message>
+        <source>Radii</source>
+        <translation>Radien</translation>
+    </message>
+    <message>
+        <source>From the file, else Bondi</source>
+        <translation>Aus der Datei, sonst Bondi</translation>
+    </message>
+    <message>
+        <source>PQR files give a radius per atom</source>
+        <translation>PQR-Dateien geben einen Radius pro Atom an</translation>
+    </message>
+    <message>
+        <source>Bondi</source>
+        <translation>Bondi</translation>
+    </message>
+    <message>
+        <source>Bondi&apos;s van der Waals radii by element for every atom</source>
+        <translation>Van-der-Waals-Radien nach Bondi je Element für jedes Atom</translation>
+    </message>
+    <message>
+        <source>Hetero groups</source>
+        <translation>Heterogruppen</translation>
+    </message>
+    <message>
+        <source>Include ligands, ions and other HETATM groups (water excepted)</source>
+        <translation>Liganden, Ionen und andere HETATM-Gruppen einbeziehen (außer Wasser)</translation>
+    </message>
+    <message>
+        <source>Waters</source>
+        <translation>Wasser</translation>
+    </message>
+    <message>
+        <source>Include water molecules</source>
+        <translation>Wassermoleküle einbeziehen</translation>
+    </message>
+    <message>
+        <source>Hydrogens</source>
+        <translation>Wasserstoffatome</translation>
+    </message>
+    <message>
+        <source>Include hydrogen atoms when the file has them</source>
+        <translation>Wasserstoffatome einbeziehen, wenn die Datei welche enthält</translation>
+    </message>
+    <message>
+        <source>Chains</source>
+        <translation>Ketten</translation>
+    </message>
+    <message>
+        <source>Only these chains, e.g. A,B; empty for all</source>
+        <translation>Nur diese Ketten, z. B. A,B; leer für alle</translation>
+    </message>
+    <message>
+        <source>Residues</source>
+        <translation>Reste</translation>
+    </message>
+    <message>
+        <source>Only these residue numbers, e.g. 1-120,130; empty for all</source>
+        <translation>Nur diese Restnummern, z. B. 1-120,130; leer für alle</translation>
+    </message>
+    <message>
+        <source>Inner cavities</source>
+        <translation>Innere Hohlräume</translation>
+    </message>
+    <message>
+        <source>Keep the surfaces of voids inside the molecule (off: only the outer surface)</source>
+        <translation>Die Oberflächen von Hohlräumen im Molekül behalten (aus: nur die äußere Oberfläche)</translation>
+    </message>
+    <message>
+        <source>Improve angles</source>
+        <translation>Winkel verbessern</translation>
+    </message>
+    <message>
+        <source>Smooth, remesh isotropically and repair angles after extraction</source>
+        <translation>Nach der Extraktion glätten, isotrop neu vernetzen und Winkel reparieren</translation>
+    </message>
+    <message>
+        <source>Smallest angle wanted</source>
+        <translation>Gewünschter kleinster Winkel</translation>
+    </message>
+    <message>
+        <source>Largest angle wanted</source>
+        <translation>Gewünschter größter Winkel</translation>
+    </message>
+</context>
+<context>
+    <name>surface.remesh</name>
+    <message>
+        <source>Remesh surface</source>
+        <translation>Oberfläche neu vernetzen</translation>
+    </message>
+    <message>
+        <source>Surface</source>
+        <translation>Oberfläche</translation>
+    </message>
+    <message>
+        <source>Regenerates a surface as a closed, manifold, outward-oriented quality mesh: signed distance on a cubic grid (inside from the generalized winding number, so self-intersections, small holes and flipped triangles do no harm), marching cubes with snapping of cut points near grid nodes, angle-safe normal-based smoothing, then isotropic remeshing and an angle repair pass on the smoothed surface.</source>
+        <translation>Erzeugt eine Oberfläche neu als geschlossenes, mannigfaltiges, nach außen orientiertes Qualitätsnetz: vorzeichenbehafteter Abstand auf einem kubischen Gitter (innen nach der verallgemeinerten Umlaufzahl, sodass Selbstdurchdringungen, kleine Löcher und umgedrehte Dreiecke nicht schaden), Marching Cubes mit Einrasten von Schnittpunkten nahe an Gitterknoten, winkelsichere normalenbasierte Glättung, danach isotrope Neuvernetzung und ein Durchgang zur Winkelreparatur auf der geglätteten Oberfläche.</translation>
+    </message>
+    <message>
+        <source>The surface to regenerate, however noisy</source>
+        <translation>Die neu zu erzeugende Oberfläche, wie verrauscht auch immer</translation>
+    </message>
+    <message>
+        <source>Remeshed surface</source>
+        <translation>Neu vernetzte Oberfläche</translation>
+    </message>
+    <message>
+        <source>Resolution</source>
+        <translation>Auflösung</translation>
+    </message>
+    <message>
+        <source>cells</source>
+        <translation>Zellen</translation>
+    </message>
+    <message>
+        <source>Grid cells along the longest side of the bounding box: finer captures thinner features and gives more triangles</source>
+        <translation>Gitterzellen entlang der längsten Seite des Begrenzungsquaders: feiner erfasst dünnere Strukturen und ergibt mehr Dreiecke</translation>
+    </message>
+    <message>
+        <source>Cell size</source>
+        <translation>Zellgröße</translation>
+    </message>
+    <message>
+        <source>Grid cell size; overrides the resolution when above 0 (write 0.5% for half a percent of the diagonal)</source>
+        <translation>Größe der Gitterzellen; ersetzt die Auflösung, wenn größer als 0 (0.5% für ein halbes Prozent der Diagonale schreiben)</translation>
+    </message>
+    <message>
+        <source>Snapping distance</source>
+        <translation>Einrastabstand</translation>
+    </message>
+    <message>
+        <source>of a cell</source>
+        <translation>einer Zelle</translation>
+    </message>
+    <message>
+        <source>Cut points closer than this share of a cell edge to a grid node move onto the node: larger removes more skinny triangles but makes the surface bumpier before smoothing</source>
+        <translation>Schnittpunkte, die näher als dieser Anteil einer Zellkante an einem Gitterknoten liegen, rücken auf den Knoten: größer entfernt mehr spitze Dreiecke, macht die Oberfläche vor der Glättung aber unebener</translation>
+    </message>
+    <message>
+        <source>Smoothing iterations</source>
+        <translation>Glättungsschritte</translation>
+    </message>
+    <message>
+        <source>Normal-based smoothing steps; a move is taken only if it keeps the fan valid and does not lower its smallest angle</source>
+        <translation>Schritte der normalenbasierten Glättung; eine Verschiebung wird nur übernommen, wenn der Fächer gültig bleibt und sein kleinster Winkel nicht sinkt</translation>
+    </message>
+    <message>
+        <source>Improve angles</source>
+        <translation>Winkel verbessern</translation>
+    </message>
+    <message>
+        <source>After the paper&apos;s pipeline: isotropic remeshing and an angle repair pass that keep the surface on the smoothed shape</source>
+        <translation>Nach der Pipeline des Artikels: isotrope Neuvernetzung und ein Durchgang zur Winkelreparatur, die die Oberfläche auf der geglätteten Form halten</translation>
+    </message>
+    <message>
+        <source>Smallest angle wanted</source>
+        <translation>Gewünschter kleinster Winkel</translation>
+    </message>
+    <message>
+        <source>Largest angle wanted</source>
+        <translation>Gewünschter größter Winkel</translation>
+    </message>
+    <message>
+        <source>Target edge length</source>
+        <translation>Ziel-Kantenlänge</translation>
+    </message>
+    <message>
+        <source>Edge length of the isotropic remeshing; 0 uses the cell size</source>
+        <translation>Kantenlänge der isotropen Neuvernetzung; 0 verwendet die Zellgröße</translation>
+    </message>
+    <message>
+        <source>Components</source>
+        <translation>Komponenten</translation>
+    </message>
+    <message>
+        <source>Keep all</source>
+        <translation>Alle behalten</translation>
+    </message>
+    <message>
+        <source>Keep only the largest</source>
+        <translation>Nur die größte behalten</translation>
+    </message>
+    <message>
+        <source>Keep every closed part of the result, or only the largest one</source>
+        <translation>Jeden geschlossenen Teil des Ergebnisses behalten oder nur den größten</translation>
+    </message>
+    <message>
+        <source>Measure accuracy</source>
+        <translation>Genauigkeit messen</translation>
+    </message>
+    <message>
+        <source>Report the Hausdorff distance to the input and the volume ratio</source>
+        <translation>Den Hausdorff-Abstand zur Eingabe und das Volumenverhältnis melden</translation>
+    </message>
+</context>
+<context>
+    <name>tet.generate</name>
+    <message>
+        <source>Generate tetrahedra</source>
+        <translation>Tetraeder erzeugen</translation>
+    </message>
+    <message>
+        <source>Volume mesh</source>
+        <translation>Volumennetz</translation>
+    </message>
+    <message>
+        <source>Builds a tetrahedral mesh with bounded dihedral angles: an adaptive octree (finer where the surface bends, coarser away from it, neighbouring cells at most one level apart), the body-centred cubic lattice on it, signed distances at the lattice nodes, marching tetrahedra with snapping, and a restricted smoothing of the surface vertices. Inside the surface, outside it up to a box or sphere, or both with a conforming interface.</source>
+        <translation>Baut ein Tetraedernetz mit beschränkten Diederwinkeln: ein adaptiver Octree (feiner, wo sich die Oberfläche krümmt, gröber fern von ihr, benachbarte Zellen höchstens eine Stufe auseinander), das kubisch-raumzentrierte Gitter darauf, vorzeichenbehaftete Abstände an den Gitterknoten, Marching Tetrahedra mit Einrasten und eine eingeschränkte Glättung der Oberflächenknoten. Innerhalb der Oberfläche, außerhalb bis zu einem Würfel oder einer Kugel, oder beides mit konformer Grenzfläche.</translation>
+    </message>
+    <message>
+        <source>Surface</source>
+        <translation>Oberfläche</translation>
+    </message>
+    <message>
+        <source>A closed (or nearly closed) surface</source>
+        <translation>Eine geschlossene (oder fast geschlossene) Oberfläche</translation>
+    </message>
+    <message>
+        <source>Tetrahedral mesh</source>
+        <translation>Tetraedernetz</translation>
+    </message>
+    <message>
+        <source>Domain</source>
+        <translation>Gebiet</translation>
+    </message>
+    <message>
+        <source>Inside the surface</source>
+        <translation>Innerhalb der Oberfläche</translation>
+    </message>
+    <message>
+        <source>Outside, up to the outer boundary</source>
+        <translation>Außerhalb, bis zum äußeren Rand</translation>
+    </message>
+    <message>
+        <source>Both, conforming at the surface</source>
+        <translation>Beides, konform an der Oberfläche</translation>
+    </message>
+    <message>
+        <source>Which side of the surface to fill with tetrahedra</source>
+        <translation>Welche Seite der Oberfläche mit Tetraedern gefüllt wird</translation>
+    </message>
+    <message>
+        <source>Octree depth</source>
+        <translation>Octree-Tiefe</translation>
+    </message>
+    <message>
+        <source>Levels of the octree: the finest cells are the bounding cube over 2^depth. More levels capture finer detail and give many more tets; 0 picks 5 to 8 from the surface&apos;s edge length</source>
+        <translation>Stufen des Octrees: die feinsten Zellen sind der umschließende Würfel durch 2^Tiefe. Mehr Stufen erfassen feinere Details und ergeben viel mehr Tetraeder; 0 wählt 5 bis 8 nach der Kantenlänge der Oberfläche</translation>
+    </message>
+    <message>
+        <source>Curvature angle</source>
+        <translation>Krümmungswinkel</translation>
+    </message>
+    <message>
+        <source>A cell with surface is split while the normals of its triangles spread by more than this: smaller gives finer cells where the surface bends</source>
+        <translation>Eine Zelle mit Oberfläche wird geteilt, solange die Normalen ihrer Dreiecke stärker als dieser Winkel streuen: kleiner ergibt feinere Zellen, wo sich die Oberfläche krümmt</translation>
+    </message>
+    <message>
+        <source>Snapping distance</source>
+        <translation>Einrastabstand</translation>
+    </message>
+    <message>
+        <source>of an edge</source>
+        <translation>einer Kante</translation>
+    </message>
+    <message>
+        <source>Cut points closer than this share of a lattice edge to a node move onto the node, which removes the flattest tets</source>
+        <translation>Schnittpunkte, die näher als dieser Anteil einer Gitterkante an einem Knoten liegen, rücken auf den Knoten, was die flachsten Tetraeder beseitigt</translation>
+    </message>
+    <message>
+        <source>Outer boundary</source>
+        <translation>Äußerer Rand</translation>
+    </message>
+    <message>
+        <source>A cube</source>
+        <translation>Ein Würfel</translation>
+    </message>
+    <message>
+        <source>A sphere</source>
+        <translation>Eine Kugel</translation>
+    </message>
+    <message>
+        <source>The outer boundary of an outside or two-sided domain</source>
+        <translation>Der äußere Rand eines äußeren oder zweiseitigen Gebiets</translation>
+    </message>
+    <message>
+        <source>Outer size</source>
+        <translation>Äußere Größe</translation>
+    </message>
+    <message>
+        <source>times the structure</source>
+        <translation>mal die Struktur</translation>
+    </message>
+    <message>
+        <source>Size of the outer cube (against the structure&apos;s largest side) or sphere (against its bounding sphere)</source>
+        <translation>Größe des äußeren Würfels (gegenüber der längsten Seite der Struktur) oder der Kugel (gegenüber ihrer umschließenden Kugel)</translation>
+    </message>
+    <message>
+        <source>Surface smoothing iterations</source>
+        <translation>Glättungsschritte der Oberfläche</translation>
+    </message>
+    <message>
+        <source>Steps of normal-based smoothing of the surface vertices; a move is taken only if no tet turns over and the smallest dihedral angle around the vertex does not drop</source>
+        <translation>Schritte der normalenbasierten Glättung der Oberflächenknoten; eine Verschiebung wird nur übernommen, wenn kein Tetraeder umklappt und der kleinste Diederwinkel um den Knoten nicht sinkt</translation>
+    </message>
+    <message>
+        <source>Measure accuracy</source>
+        <translation>Genauigkeit messen</translation>
+    </message>
+    <message>
+        <source>Report the Hausdorff distance of the boundary to the input and the volume ratio</source>
+        <translation>Den Hausdorff-Abstand des Randes zur Eingabe und das Volumenverhältnis melden</translation>
+    </message>
+</context>
+<context>
+    <name>tet.smooth</name>
+    <message>
+        <source>Smooth tetrahedra</source>
+        <translation>Tetraeder glätten</translation>
+    </message>
+    <message>
+        <source>Volume mesh</source>
+        <translation>Volumennetz</translation>
+    </message>
+    <message>
+        <source>Improves a valid tetrahedral mesh: inner vertices move by the optimal Delaunay triangulation (ODT) formula, boundary vertices by ODT on their tangent plane (which keeps the volume) and back onto the boundary; vertices on creases slide along them. A move is taken only if no tet turns over and the worst angles around the vertex do not get worse. With improvement on, the worst tets are then worked on with flips, edge removal and a max-min optimisation.</source>
+        <translation>Verbessert ein gültiges Tetraedernetz: innere Knoten bewegen sich nach der Formel der optimalen Delaunay-Triangulierung (ODT), Randknoten nach ODT in ihrer Tangentialebene (was das Volumen erhält) und zurück auf den Rand; Knoten auf Knickkanten gleiten an ihnen entlang. Eine Verschiebung wird nur übernommen, wenn kein Tetraeder umklappt und die schlechtesten Winkel um den Knoten nicht schlechter werden. Mit eingeschalteter Verbesserung werden danach die schlechtesten Tetraeder mit Flips, Kantenentfernung und einer Max-Min-Optimierung bearbeitet.</translation>
+    </message>
+    <message>
+        <source>Tetrahedral mesh</source>
+        <translation>Tetraedernetz</translation>
+    </message>
+    <message>
+        <source>Any valid tet mesh</source>
+        <translation>Ein beliebiges gültiges Tetraedernetz</translation>
+    </message>
+    <message>
+        <source>Smoothed mesh</source>
+        <translation>Geglättetes Netz</translation>
+    </message>
+    <message>
+        <source>Iterations</source>
+        <translation>Iterationen</translation>
+    </message>
+    <message>
+        <source>ODT sweeps over all vertices</source>
+        <translation>ODT-Durchläufe über alle Knoten</translation>
+    </message>
+    <message>
+        <source>Vertices to move</source>
+        <translation>Zu bewegende Knoten</translation>
+    </message>
+    <message>
+        <source>Inner and boundary</source>
+        <translation>Innere und Rand</translation>
+    </message>
+    <message>
+        <source>Inner only</source>
+        <translation>Nur innere</translation>
+    </message>
+    <message>
+        <source>Boundary only</source>
+        <translation>Nur Rand</translation>
+    </message>
+    <message>
+        <source>Move boundary vertices</source>
+        <translation>Randknoten bewegen</translation>
+    </message>
+    <message>
+        <source>Shorthand: false keeps the boundary fixed (same as vertices=inner)</source>
+        <translation>Kurzform: false hält den Rand fest (wie vertices=inner)</translation>
+    </message>
+    <message>
+        <source>Improve the worst tets</source>
+        <translation>Die schlechtesten Tetraeder verbessern</translation>
+    </message>
+    <message>
+        <source>After the sweeps: 2-3 and 3-2 flips, edge removal, removal of boundary edges between nearly flat boundary faces, and max-min vertex optimisation</source>
+        <translation>Nach den Durchläufen: 2-3- und 3-2-Flips, Kantenentfernung, Entfernung von Randkanten zwischen fast ebenen Randflächen und Max-Min-Optimierung der Knoten</translation>
+    </message>
+    <message>
+        <source>Smallest dihedral wanted</source>
+        <translation>Gewünschter kleinster Diederwinkel</translation>
+    </message>
+    <message>
+        <source>Largest dihedral wanted</source>
+        <translation>Gewünschter größter Diederwinkel</translation>
+    </message>
+    <message>
+        <source>Crease angle</source>
+        <translation>Knickwinkel</translation>
+    </message>
+    <message>
+        <source>Boundary edges sharper than this are creases: their vertices slide along them</source>
+        <translation>Randkanten, die schärfer sind, gelten als Knickkanten: ihre Knoten gleiten an ihnen entlang</translation>
+    </message>
+    <message>
+        <source>Never worsen the worst angles</source>
+        <translation>Die schlechtesten Winkel nie verschlechtern</translation>
+    </message>
+    <message>
+        <source>Refuse a move that lowers the smallest dihedral around the vertex or raises the largest</source>
+        <translation>Eine Verschiebung ablehnen, die den kleinsten Diederwinkel um den Knoten verkleinert oder den größten vergrößert</translation>
     </message>
 </context>
 </TS>

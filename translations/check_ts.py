@@ -3,7 +3,9 @@
 
 Runs lupdate over the source folders into a scratch .ts and compares: every (context, source,
 comment) it finds must be in the given .ts with a finished, non-empty translation (all plural
-forms) that keeps the source's %1..%99 and %n place markers.
+forms) that keeps the source's %1..%99 and %n place markers. Also fails on a macro that wraps a
+translation macro (#define TR(text) QT_TRANSLATE_NOOP("ctx", text)): lupdate does not expand
+macros, so the texts marked with it would never reach the .ts file.
 """
 import argparse
 import os
@@ -21,6 +23,26 @@ def messages(path):
             key = (name, m.findtext("source") or "", m.findtext("comment") or "")
             out[key] = m
     return out
+
+
+# A #define whose body calls a marker lupdate knows: lupdate reads the call sites, not the body.
+WRAPPER = re.compile(r"^\s*#\s*define\s+(\w+)\b.*\b(QT_TR_NOOP|QT_TRANSLATE_NOOP3?|QT_TR_N_NOOP|"
+                     r"QT_TRANSLATE_N_NOOP3?|tr|translate|qtTrId)\s*\(", re.M)
+
+
+def hidden_markers(folders):
+    found = []
+    for folder in folders:
+        for root, _, files in os.walk(folder):
+            for name in sorted(files):
+                if not name.endswith((".cpp", ".h")):
+                    continue
+                path = os.path.join(root, name)
+                with open(path, encoding="utf-8", errors="replace") as f:
+                    for m in WRAPPER.finditer(f.read()):
+                        found.append(f"{path}: macro {m.group(1)} wraps {m.group(2)}(); lupdate does not "
+                                     f"expand macros, so mark the texts with {m.group(2)}() itself")
+    return found
 
 
 def main():
@@ -44,7 +66,7 @@ def main():
         print("lupdate found no translatable strings in", a.sources, file=sys.stderr)
         return 1
     have = messages(a.ts)
-    problems = []
+    problems = hidden_markers(a.sources)
     for (ctx, src, comment), _ in sorted(found.items()):
         where = f"[{ctx}] {src!r}"
         m = have.get((ctx, src, comment))
