@@ -92,14 +92,15 @@ if(BIMESH_BUILD_STUDIO AND TARGET bimesh_studio_lib)
   add_executable(bimesh_studio_tests
     studio/StudioTestMain.cpp studio/StudioTestSupport.h studio/StudioTestSupport.cpp
     studio/DocumentTest.cpp studio/UndoTest.cpp studio/CancelTest.cpp studio/PanelTest.cpp
-    studio/PluginsTest.cpp studio/PipelineTest.cpp studio/SessionTest.cpp studio/SelectionTest.cpp)
+    studio/PluginsTest.cpp studio/PipelineTest.cpp studio/SessionTest.cpp studio/SelectionTest.cpp
+    studio/WindowTest.cpp)
   set_target_properties(bimesh_studio_tests PROPERTIES AUTOMOC ON)
   target_include_directories(bimesh_studio_tests PRIVATE studio)
   target_link_libraries(bimesh_studio_tests PRIVATE bimesh_studio_lib bimesh_test_support Qt6::Test bimesh_warnings)
   target_compile_definitions(bimesh_studio_tests PRIVATE ${_defs})
   get_property(_studio_plugins GLOBAL PROPERTY BIMESH_PLUGIN_TARGETS)
   add_dependencies(bimesh_studio_tests bimesh_test_slow bimesh_test_wrongapi ${_studio_plugins})
-  foreach(name document undo cancel panel plugins pipeline session selection)
+  foreach(name document undo cancel panel plugins pipeline session selection window)
     add_test(NAME studio.${name} COMMAND bimesh_studio_tests ${name})
     set_tests_properties(studio.${name} PROPERTIES TIMEOUT 300
       ENVIRONMENT "QT_QPA_PLATFORM=offscreen;BIMESH_PLUGIN_PATH=${BIMESH_TEST_PLUGIN_DIR}")

@@ -82,13 +82,24 @@ QString summaryOf(const Data& d) {
 }
 }  // namespace
 
+QString ModelTreeModel::displayName(ModelId id) const {
+  const Model* m = doc_.model(id);
+  if (!m) return {};
+  const Model* parent = doc_.model(parentOf(id));
+  if (!parent) return m->name;
+  // Results are named "<first model's name> · <stage>" (see StageRunner).
+  const QString prefix = parent->name.section(QStringLiteral(" · "), 0, 0) + QStringLiteral(" · ");
+  if (m->name.size() > prefix.size() && m->name.startsWith(prefix)) return m->name.mid(prefix.size());
+  return m->name;
+}
+
 QVariant ModelTreeModel::data(const QModelIndex& index, int role) const {
   const Model* m = doc_.model(idAt(index));
   if (!m) return {};
   if (role == IdRole) return QVariant::fromValue<qulonglong>(m->id);
   if (index.column() == Name) {
     switch (role) {
-      case Qt::DisplayRole:
+      case Qt::DisplayRole: return displayName(m->id);
       case Qt::EditRole: return m->name;
       case Qt::DecorationRole: return m->data.kind() == DataKind::Selection ? icons::kind(DataKind::Selection) : icons::swatch(m->color, m->visible);
       case Qt::CheckStateRole: return m->data.kind() == DataKind::Selection ? QVariant() : QVariant(m->visible ? Qt::Checked : Qt::Unchecked);

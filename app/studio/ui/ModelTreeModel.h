@@ -30,6 +30,9 @@ public:
 
   ModelId idAt(const QModelIndex& index) const { return index.isValid() ? ModelId(index.internalId()) : 0; }
   QModelIndex indexOf(ModelId id, int column = 0) const;
+  // What the row shows: a result's name without the start it repeats from the model it came
+  // from ("cell · Remesh surface" under "cell" shows "Remesh surface"); the tree shows the rest.
+  QString displayName(ModelId id) const;
 
 private:
   // Children of a model (0: the top level), in document order.

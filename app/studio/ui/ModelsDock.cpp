@@ -27,6 +27,9 @@ ModelsDock::ModelsDock(Document& doc, QWidget* parent) : QWidget(parent), doc_(d
   view_->header()->setSectionResizeMode(ModelTreeModel::Name, QHeaderView::Stretch);
   view_->header()->setSectionResizeMode(ModelTreeModel::Summary, QHeaderView::ResizeToContents);
   view_->setUniformRowHeights(true);
+  // Each stage nests its result one level deeper: a narrower step keeps a remesh → tets →
+  // smoothing chain readable in the dock's default width.
+  view_->setIndentation(14);
 
   auto* buttons = new QHBoxLayout;
   auto addButton = [&](const QIcon& icon, const QString& tip, auto slot) {

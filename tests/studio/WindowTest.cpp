@@ -1,0 +1,99 @@
+// The main window as a user first sees it at 1280 × 800: the names of a remesh → tets →
+// smoothing chain readable in the models dock.
+// Offscreen: Qt3D cannot draw here, but the widgets and the camera work as on screen.
+#include "StudioTestSupport.h"
+
+#include "panel/StagePanel.h"
+#include "ui/CrossSectionDock.h"
+#include "ui/MainWindow.h"
+#include "ui/ModelsDock.h"
+#include "viewport/Viewport.h"
+
+#include <QAbstractItemDelegate>
+#include <QHeaderView>
+#include <QLoggingCategory>
+#include <QScrollBar>
+#include <QTreeView>
+
+using namespace bimesh;
+using namespace bimesh::studio;
+
+namespace {
+
+// Runs a stage on a model and returns the result, 0 when it did not commit.
+ModelId runOn(Studio& studio, const std::string& stage, ModelId input, const std::string& role,
+              std::map<std::string, ParamValue> params = {}) {
+  StageRequest request;
+  request.stage = stage;
+  request.inputs = {{role, input}};
+  request.params = std::move(params);
+  const auto r = support::runAndWait(studio, request, 120000);
+  if (!r.committed) qWarning("%s: %s %s", stage.c_str(), qPrintable(r.error), r.result.error.c_str());
+  return r.committed ? studio.document().models().back().id : 0;
+}
+
+}  // namespace
+
+class WindowTest : public QObject {
+  Q_OBJECT
+private slots:
+  void initTestCase() {
+    // Qt3D's RHI renderer crashes without a display; the OpenGL one only warns (on every frame).
+    if (!qEnvironmentVariableIsSet("QT3D_RENDERER")) qputenv("QT3D_RENDERER", "opengl");
+    QLoggingCategory::setFilterRules(QStringLiteral("Qt3D.Renderer.OpenGL.Backend.warning=false"));
+  }
+
+  void chainNamesAreReadable() {
+    const auto dir = support::scratch("window_names");
+    Studio studio(Studio::Plugins::None);
+    studio.plugins().loadFolder(BIMESH_PLUGIN_DIR);
+    MainWindow w(studio);
+    w.resize(1280, 800);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    const ModelId surface = support::openAndWait(studio, support::writeSphere(dir, "a-cell-surface.off"));
+    QVERIFY(surface);
+    const ModelId remeshed = runOn(studio, "surface.remesh", surface, "surface", {{"resolution", std::int64_t(16)}});
+    QVERIFY(remeshed);
+    const ModelId tets = runOn(studio, "tet.generate", remeshed, "surface", {{"max_depth", std::int64_t(3)}});
+    QVERIFY(tets);
+    const ModelId smoothed = runOn(studio, "tet.smooth", tets, "tets", {{"iterations", std::int64_t(1)}});
+    QVERIFY(smoothed);
+    QTest::qWait(50);
+
+    QTreeView* tree = w.modelsDock()->view();
+    QAbstractItemModel* model = tree->model();
+    QCOMPARE(tree->horizontalScrollBar()->isVisible(), false);
+    for (ModelId id : {surface, remeshed, tets, smoothed}) {
+      QModelIndex name;
+      for (QModelIndex i = model->index(0, 0); i.isValid();) {  // walk down the chain
+        if (model->data(i, Qt::UserRole + 1).toULongLong() == id) {
+          name = i;
+          break;
+        }
+        i = model->index(0, 0, i);
+      }
+      QVERIFY(name.isValid());
+      const QString shown = name.data().toString();
+      QVERIFY2(!shown.startsWith(QStringLiteral("a-cell-surface · ")) || id == surface, qPrintable(shown));
+      QStyleOptionViewItem option;
+      option.initFrom(tree);
+      option.features |= QStyleOptionViewItem::HasDisplay | QStyleOptionViewItem::HasDecoration | QStyleOptionViewItem::HasCheckIndicator;
+      const int wanted = tree->itemDelegateForIndex(name)->sizeHint(option, name).width();
+      const QRect rect = tree->visualRect(name);
+      QVERIFY2(rect.width() >= wanted, qPrintable(QStringLiteral("%1: %2 px of %3").arg(shown).arg(rect.width()).arg(wanted)));
+      const QModelIndex size = name.siblingAtColumn(1);
+      const QRect sizeRect = tree->visualRect(size);
+      QVERIFY2(sizeRect.right() <= tree->viewport()->width(), qPrintable(size.data().toString() + QStringLiteral(" is cut off")));
+      QVERIFY2(sizeRect.width() >= tree->fontMetrics().horizontalAdvance(size.data().toString()),
+               qPrintable(size.data().toString() + QStringLiteral(" does not fit")));
+    }
+    // The name itself is unchanged: the editor and the tooltip show all of it.
+    const QModelIndex last = tree->currentIndex().siblingAtColumn(0);
+    QCOMPARE(last.data(Qt::EditRole).toString(), studio.document().model(smoothed)->name);
+    QVERIFY(studio.document().model(smoothed)->name.startsWith(QStringLiteral("a-cell-surface · ")));
+  }
+};
+
+BIMESH_STUDIO_TEST(WindowTest, "window");
+#include "WindowTest.moc"
