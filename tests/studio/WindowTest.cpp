@@ -1,5 +1,5 @@
-// The main window as a user first sees it at 1280 × 800: the names of a remesh → tets →
-// smoothing chain readable in the models dock.
+// The main window as a user first sees it at 1280 × 800: every toolbar button on screen, and the
+// names of a remesh → tets → smoothing chain readable in the models dock.
 // Offscreen: Qt3D cannot draw here, but the widgets and the camera work as on screen.
 #include "StudioTestSupport.h"
 
@@ -10,9 +10,12 @@
 #include "viewport/Viewport.h"
 
 #include <QAbstractItemDelegate>
+#include <QAction>
 #include <QHeaderView>
 #include <QLoggingCategory>
 #include <QScrollBar>
+#include <QToolBar>
+#include <QToolButton>
 #include <QTreeView>
 
 using namespace bimesh;
@@ -41,6 +44,30 @@ private slots:
     // Qt3D's RHI renderer crashes without a display; the OpenGL one only warns (on every frame).
     if (!qEnvironmentVariableIsSet("QT3D_RENDERER")) qputenv("QT3D_RENDERER", "opengl");
     QLoggingCategory::setFilterRules(QStringLiteral("Qt3D.Renderer.OpenGL.Backend.warning=false"));
+  }
+
+  void toolbarsFitAt1280() {
+    Studio studio(Studio::Plugins::None);
+    studio.plugins().loadFolder(BIMESH_PLUGIN_DIR);
+    QVERIFY(studio.registry().find("tet.generate"));
+    MainWindow w(studio);
+    w.resize(1280, 800);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    const auto bars = w.findChildren<QToolBar*>();
+    QVERIFY(bars.size() >= 4);
+    for (QToolBar* bar : bars) {
+      // The » button appears when a toolbar has no room for all its buttons.
+      auto* more = bar->findChild<QToolButton*>(QStringLiteral("qt_toolbar_ext_button"));
+      QVERIFY2(!more || !more->isVisible(), qPrintable(bar->windowTitle() + QStringLiteral(" overflows")));
+      for (QAction* a : bar->actions()) {
+        if (a->isSeparator()) continue;
+        QWidget* button = bar->widgetForAction(a);
+        QVERIFY2(button && button->isVisible(), qPrintable(bar->windowTitle() + QStringLiteral(": ") + a->text() + QStringLiteral(" hidden")));
+        QVERIFY2(w.rect().contains(button->mapTo(&w, button->rect().bottomRight())),
+                 qPrintable(bar->windowTitle() + QStringLiteral(": ") + a->text() + QStringLiteral(" off the window")));
+      }
+    }
   }
 
   void chainNamesAreReadable() {

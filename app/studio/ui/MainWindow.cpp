@@ -67,6 +67,9 @@ struct MainWindow::Actions {
 namespace {
 
 constexpr int kMaxRecent = 10;
+// Raised when the toolbars or docks are rearranged, so an older saved layout is not restored
+// over the new one (1: the toolbars in two rows).
+constexpr int kWindowStateVersion = 1;
 
 QString readFilter() {
   QStringList all, each;
@@ -429,7 +432,12 @@ void MainWindow::buildStageMenus() {
   // Every stage the plugins provide, grouped by category; nothing here knows a stage by name.
   std::map<QString, std::vector<StagePtr>> byCategory;
   for (const StagePtr& s : studio_.registry().stages()) byCategory[stageCategory(s->info())].push_back(s);
-  QToolBar* stageBar = addToolBar(tr("Stages"));
+  // The stages share the first row with the file buttons, and the view and selection tools get
+  // a row of their own: in one row they overflow a 1280 px window and hide the last stages.
+  auto* stageBar = new QToolBar(tr("Stages"), this);
+  QToolBar* viewBar = findChild<QToolBar*>(QStringLiteral("viewToolBar"));
+  insertToolBar(viewBar, stageBar);
+  insertToolBarBreak(viewBar);
   stageBar->setObjectName(QStringLiteral("stageToolBar"));
   stageBar->setIconSize(QSize(22, 22));
   stageBar->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
@@ -698,7 +706,7 @@ void MainWindow::refreshTitle() {
 void MainWindow::readSettings() {
   QSettings s;
   if (!restoreGeometry(s.value(QStringLiteral("window/geometry")).toByteArray())) resize(1280, 800);
-  restoreState(s.value(QStringLiteral("window/state")).toByteArray());
+  restoreState(s.value(QStringLiteral("window/state")).toByteArray(), kWindowStateVersion);
   const int mode = s.value(QStringLiteral("view/mode"), int(DisplayMode::Faces)).toInt();
   for (QAction* a : a_->modes->actions())
     if (a->data().toInt() == mode) a->trigger();
@@ -710,7 +718,7 @@ void MainWindow::readSettings() {
 void MainWindow::writeSettings() {
   QSettings s;
   s.setValue(QStringLiteral("window/geometry"), saveGeometry());
-  s.setValue(QStringLiteral("window/state"), saveState());
+  s.setValue(QStringLiteral("window/state"), saveState(kWindowStateVersion));
   s.setValue(QStringLiteral("view/mode"), int(viewport_->displayMode()));
   s.setValue(QStringLiteral("view/smooth"), viewport_->shading() == Shading::Smooth);
   s.setValue(QStringLiteral("view/boundingBox"), viewport_->boundingBoxVisible());
