@@ -6,6 +6,7 @@ add_library(bimesh_studio_lib STATIC
   Studio.h Studio.cpp
   Log.h Log.cpp
   StageText.h StageText.cpp
+  PipelineOrder.h PipelineOrder.cpp
   document/Model.h
   document/DataSize.h document/DataSize.cpp
   document/Provenance.h document/Provenance.cpp

@@ -26,7 +26,7 @@ void typeInto(QWidget* w, const QString& text) {
   QTest::keyClicks(w, text);
   QTest::keyClick(w, Qt::Key_Tab);
 }
-// Takes only tet meshes; its id sorts first, so a panel starts on it.
+// Takes only tet meshes; its id sorts first.
 class TetsOnlyStage : public Stage {
 public:
   TetsOnlyStage() {
@@ -199,16 +199,43 @@ private slots:
     studio.registry().add(std::make_shared<support::KeepFacesStage>());
     studio.registry().add(std::make_shared<support::EchoParamsStage>());
     StagePanel panel(studio);
+    // Before any model: a surface stage (none of the pipeline's here: the first by id).
+    QCOMPARE(panel.stageId(), QStringLiteral("test.echo"));
+    const ModelId tets = support::openAndWait(studio, support::writeCubeTets(dir));
+    panel.setCurrentModel(tets);
     QCOMPARE(panel.stageId(), QStringLiteral("a.tets_only"));
     const ModelId a = support::openAndWait(studio, support::writeSphere(dir));
     panel.setCurrentModel(a);
-    QCOMPARE(panel.stageId(), QStringLiteral("test.echo"));  // the first by id that takes a surface
+    QCOMPARE(panel.stageId(), QStringLiteral("test.echo"));  // the first by id that takes exactly a surface
     QCOMPARE(panel.inputSelector(QStringLiteral("surface"))->currentData().toULongLong(), qulonglong(a));
     QVERIFY(panel.runButton()->isEnabled());
     // A stage the user chose stays, even if it cannot take the current model.
     panel.setStage(QStringLiteral("a.tets_only"));
     panel.setCurrentModel(a);
     QCOMPARE(panel.stageId(), QStringLiteral("a.tets_only"));
+  }
+
+  void startsOnThePipelinesStageForTheModel() {
+    const auto dir = support::scratch("panel_pipeline_stage");
+    Studio studio(Studio::Plugins::None);
+    studio.plugins().loadFolder(BIMESH_PLUGIN_DIR);
+    QVERIFY(studio.registry().find("surface.coarsen"));  // sorts before surface.remesh
+    StagePanel panel(studio);
+    QCOMPARE(panel.stageId(), QStringLiteral("surface.remesh"));
+    const std::pair<QString, const char*> cases[] = {{support::writeSphere(dir), "surface.remesh"},
+                                                     {support::writeCubeTets(dir), "tet.smooth"},
+                                                     {support::writeBlobMap(dir), "image.isosurface"},
+                                                     {support::writeTinyPdb(dir), "molecule.surface"},
+                                                     {support::writeSphere(dir, "again.off"), "surface.remesh"}};
+    for (const auto& [file, stage] : cases) {
+      const ModelId id = support::openAndWait(studio, file);
+      QVERIFY2(id, qPrintable(file));
+      panel.setCurrentModel(id);
+      QCOMPARE(panel.stageId(), QLatin1String(stage));
+      const StageRequest r = panel.request();
+      QCOMPARE(r.inputs.size(), std::size_t(1));
+      QCOMPARE(r.inputs.front().second, id);
+    }
   }
 
   void missingInputIsReportedNotRun() {

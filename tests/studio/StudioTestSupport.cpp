@@ -4,8 +4,11 @@
 
 #include "support/TestMeshes.h"
 
+#include <bimesh/image/ImageVolume.h>
+
 #include <QSignalSpy>
 
+#include <cmath>
 #include <sstream>
 
 namespace bimesh::studio::support {
@@ -30,6 +33,48 @@ QString writeCubeTets(const std::filesystem::path& dir, const std::string& file,
   std::filesystem::create_directories(dir);
   const auto path = dir / file;
   writeFile(path, Data(std::shared_ptr<const TetMesh>(mesh)));
+  return QString::fromStdString(path.string());
+}
+
+QString writeBlobMap(const std::filesystem::path& dir, const std::string& file) {
+  auto image = std::make_shared<ImageVolume>();
+  image->dims = {24, 24, 24};
+  image->spacing = Vec3::Constant(2.0);
+  image->unit = "Å";
+  image->voxels.resize(image->voxelCount());
+  for (int k = 0; k < 24; ++k)
+    for (int j = 0; j < 24; ++j)
+      for (int i = 0; i < 24; ++i) {
+        auto blob = [&](double x, double y, double z) { return std::exp(-((i - x) * (i - x) + (j - y) * (j - y) + (k - z) * (k - z)) / 18.0); };
+        image->voxels[image->index(i, j, k)] = float(blob(9, 11, 12) + blob(15, 12, 12));
+      }
+  std::filesystem::create_directories(dir);
+  const auto path = dir / file;
+  writeFile(path, Data(std::shared_ptr<const ImageVolume>(image)));
+  return QString::fromStdString(path.string());
+}
+
+QString writeTinyPdb(const std::filesystem::path& dir, const std::string& file) {
+  std::filesystem::create_directories(dir);
+  const auto path = dir / file;
+  writeFileAtomically(path,
+                      "ATOM      1  N   THR A   1      17.047  14.099   3.625  1.00 13.79           N  \n"
+                      "ATOM      2  CA  THR A   1      16.967  12.784   4.338  1.00 10.80           C  \n"
+                      "ATOM      3  C   THR A   1      15.685  12.755   5.133  1.00  9.19           C  \n"
+                      "ATOM      4  O   THR A   1      15.268  13.825   5.594  1.00  9.85           O  \n"
+                      "ATOM      5  CB  THR A   1      18.170  12.703   5.337  1.00 13.02           C  \n"
+                      "ATOM      6  OG1 THR A   1      19.334  12.829   4.463  1.00 15.06           O  \n"
+                      "ATOM      7  CG2 THR A   1      18.150  11.546   6.304  1.00 14.23           C  \n"
+                      "ATOM      8  N   THR A   2      15.115  11.555   5.265  1.00  7.81           N  \n"
+                      "ATOM      9  CA  THR A   2      13.856  11.469   6.066  1.00  8.31           C  \n"
+                      "ATOM     10  C   THR A   2      14.164  10.785   7.379  1.00  5.80           C  \n"
+                      "ATOM     11  O   THR A   2      14.993   9.862   7.443  1.00  6.94           O  \n"
+                      "ATOM     12  CB  THR A   2      12.732  10.711   5.261  1.00 10.32           C  \n"
+                      "ATOM     13  OG1 THR A   2      13.308   9.439   4.926  1.00 12.81           O  \n"
+                      "ATOM     14  CG2 THR A   2      12.484  11.442   3.895  1.00 11.90           C  \n"
+                      "ATOM     15  N   CYS A   3      13.488  11.241   8.417  1.00  5.24           N  \n"
+                      "ATOM     16  CA  CYS A   3      13.660  10.707   9.787  1.00  5.39           C  \n"
+                      "END\n");
   return QString::fromStdString(path.string());
 }
 

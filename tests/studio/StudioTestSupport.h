@@ -35,6 +35,10 @@ std::filesystem::path scratch(const std::string& name);
 // A surface file (an icosphere, 642 vertices) and a tet mesh file (a cube of Kuhn tets).
 QString writeSphere(const std::filesystem::path& dir, const std::string& file = "sphere.off", int levels = 3);
 QString writeCubeTets(const std::filesystem::path& dir, const std::string& file = "cube.vtu", int n = 3);
+// A density map (MRC) of two overlapping Gaussian blobs, 24³ voxels of 2 Å, and a PDB file of
+// crambin's first three residues: inputs the image and molecule stages take in well under a second.
+QString writeBlobMap(const std::filesystem::path& dir, const std::string& file = "blobs.mrc");
+QString writeTinyPdb(const std::filesystem::path& dir, const std::string& file = "tiny.pdb");
 
 // Opens a file through the studio and waits for its model; 0 on failure.
 ModelId openAndWait(Studio& studio, const QString& path);

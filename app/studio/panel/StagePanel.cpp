@@ -1,5 +1,6 @@
 #include "panel/StagePanel.h"
 
+#include "PipelineOrder.h"
 #include "StageText.h"
 #include "Studio.h"
 #include "panel/ParamEditors.h"
@@ -79,7 +80,9 @@ StagePanel::StagePanel(Studio& studio, QWidget* parent) : QWidget(parent), studi
   connect(&doc, &Document::cleared, this, &StagePanel::refreshInputs);
 
   if (stageBox_->count() > 0) {
-    setStage(stageBox_->itemData(0).toString());
+    // Before any model is loaded: the pipeline's surface step, what the bundled example needs.
+    const StagePtr first = stageFor(studio_.registry(), DataKind::Surface);
+    setStage(first ? QString::fromStdString(first->info().id) : stageBox_->itemData(0).toString());
     userChose_ = false;  // only a placeholder until a model is current
   } else help_->setText(tr("No stage plugins are loaded; see Help › Plugins."));
 }
@@ -257,23 +260,15 @@ void StagePanel::updateDiagonal() {
 
 void StagePanel::setCurrentModel(ModelId id) {
   current_ = id;
-  // Until the user picks a stage, show one that can run on this model: the first (by id) whose
-  // first input takes exactly its kind, else the first that takes it at all.
+  // Until the user picks a stage, show the one that comes next for this model: the pipeline's
+  // (surface.remesh for a surface, tet.smooth for tets...), else one that takes its kind.
   const Model* m = studio_.document().model(id);
   StagePtr stage = studio_.registry().find(stageId_.toStdString());
-  if (!userChose_ && m && m->data.kind() != DataKind::Selection &&
-      (!stage || stage->info().inputs.empty() || !accepts(stage->info().inputs.front().kinds, m->data.kind()))) {
-    QString exact, any;
-    for (const StagePtr& s : studio_.registry().stages()) {
-      const StageInfo& info = s->info();
-      if (info.inputs.empty() || !accepts(info.inputs.front().kinds, m->data.kind())) continue;
-      if (any.isEmpty()) any = QString::fromStdString(info.id);
-      if (exact.isEmpty() && info.inputs.front().kinds == kinds(m->data.kind())) exact = QString::fromStdString(info.id);
-    }
-    if (!(exact.isEmpty() ? any : exact).isEmpty()) {
-      setStage(exact.isEmpty() ? any : exact);
+  if (!userChose_ && m && m->data.kind() != DataKind::Selection) {
+    if (StagePtr next = stageFor(studio_.registry(), m->data.kind()); next && next != stage) {
+      setStage(QString::fromStdString(next->info().id));
       userChose_ = false;
-      stage = studio_.registry().find(stageId_.toStdString());
+      stage = next;
     }
   }
   // Point the first input at the model the user is looking at.
