@@ -87,20 +87,23 @@ target_compile_definitions(bimesh_host_tests PRIVATE
   BIMESH_EXAMPLE_PLUGIN_DIR="${CMAKE_CURRENT_BINARY_DIR}/example-plugin/plugins")
 
 # bimesh-studio (Qt Test): the document, undo, cancel, the generated panel, plugins, pipelines,
-# sessions and selections run offscreen; the smoke test renders the real window under Xvfb.
+# sessions, selections and the German translation run offscreen; the smoke test renders the real
+# window under Xvfb.
 if(BIMESH_BUILD_STUDIO AND TARGET bimesh_studio_lib)
   add_executable(bimesh_studio_tests
     studio/StudioTestMain.cpp studio/StudioTestSupport.h studio/StudioTestSupport.cpp
     studio/DocumentTest.cpp studio/UndoTest.cpp studio/CancelTest.cpp studio/PanelTest.cpp
     studio/PluginsTest.cpp studio/PipelineTest.cpp studio/SessionTest.cpp studio/SelectionTest.cpp
-    studio/WindowTest.cpp)
+    studio/WindowTest.cpp studio/TranslationsTest.cpp)
   set_target_properties(bimesh_studio_tests PROPERTIES AUTOMOC ON)
   target_include_directories(bimesh_studio_tests PRIVATE studio)
   target_link_libraries(bimesh_studio_tests PRIVATE bimesh_studio_lib bimesh_test_support Qt6::Test bimesh_warnings)
   target_compile_definitions(bimesh_studio_tests PRIVATE ${_defs})
   get_property(_studio_plugins GLOBAL PROPERTY BIMESH_PLUGIN_TARGETS)
   add_dependencies(bimesh_studio_tests bimesh_test_slow bimesh_test_wrongapi ${_studio_plugins})
-  foreach(name document undo cancel panel plugins pipeline session selection window)
+  # The translations test loads bin/translations/bimesh_de.qm.
+  add_dependencies(bimesh_studio_tests bimesh_studio_lrelease)
+  foreach(name document undo cancel panel plugins pipeline session selection window translations)
     add_test(NAME studio.${name} COMMAND bimesh_studio_tests ${name})
     set_tests_properties(studio.${name} PROPERTIES TIMEOUT 300
       ENVIRONMENT "QT_QPA_PLATFORM=offscreen;BIMESH_PLUGIN_PATH=${BIMESH_TEST_PLUGIN_DIR}")

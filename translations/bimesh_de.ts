@@ -940,6 +940,29 @@
     </message>
 </context>
 <context>
+    <name>bimesh::studio::LanguageMenu</name>
+    <message>
+        <source>La&amp;nguage</source>
+        <translation>Sp&amp;rache</translation>
+    </message>
+    <message>
+        <source>System default (%1)</source>
+        <translation>Systemstandard (%1)</translation>
+    </message>
+    <message>
+        <source>Language</source>
+        <translation>Sprache</translation>
+    </message>
+    <message>
+        <source>bimesh studio will use %1 from its next start.</source>
+        <translation>bimesh studio verwendet ab dem nächsten Start %1.</translation>
+    </message>
+    <message>
+        <source>the system&apos;s language</source>
+        <translation>die Sprache des Systems</translation>
+    </message>
+</context>
+<context>
     <name>bimesh::studio::LengthEditor</name>
     <message>
         <source>% of diagonal</source>

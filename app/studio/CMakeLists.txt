@@ -6,6 +6,7 @@ add_library(bimesh_studio_lib STATIC
   Studio.h Studio.cpp
   Log.h Log.cpp
   StageText.h StageText.cpp
+  Translations.h Translations.cpp
   PipelineOrder.h PipelineOrder.cpp
   document/Model.h
   document/DataSize.h document/DataSize.cpp
@@ -46,6 +47,7 @@ add_library(bimesh_studio_lib STATIC
   ui/InfoDock.h ui/InfoDock.cpp
   ui/CrossSectionDock.h ui/CrossSectionDock.cpp
   ui/TransformDialog.h ui/TransformDialog.cpp
+  ui/LanguageMenu.h ui/LanguageMenu.cpp
   ui/MainWindow.h ui/MainWindow.cpp
 )
 target_include_directories(bimesh_studio_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -4,10 +4,13 @@
 
 namespace bimesh::studio {
 
+const std::string& stageTranslationContext(const StageInfo& info) {
+  return info.translationContext.empty() ? info.id : info.translationContext;
+}
+
 QString stageText(const StageInfo& info, const std::string& text) {
   if (text.empty()) return {};
-  const std::string& context = info.translationContext.empty() ? info.id : info.translationContext;
-  return QCoreApplication::translate(context.c_str(), text.c_str());
+  return QCoreApplication::translate(stageTranslationContext(info).c_str(), text.c_str());
 }
 
 QString stageTitle(const StageInfo& info) {

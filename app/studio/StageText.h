@@ -1,6 +1,6 @@
 #pragma once
-// User-visible texts of stages. Plugins mark them with QT_TRANSLATE_NOOP(stage id, ...), so they
-// are translated here in that context.
+// User-visible texts of stages. Plugins mark them with QT_TRANSLATE_NOOP(stage id, ...) (or with the
+// StageInfo::translationContext that several stages share), so they are translated here in that context.
 
 #include <bimesh/stage/Metrics.h>
 #include <bimesh/stage/Stage.h>
@@ -9,6 +9,8 @@
 
 namespace bimesh::studio {
 
+// The context the stage's texts are translated in: its translationContext, else its id.
+const std::string& stageTranslationContext(const StageInfo& info);
 QString stageText(const StageInfo& info, const std::string& text);
 QString stageTitle(const StageInfo& info);
 QString stageCategory(const StageInfo& info);

@@ -1,16 +1,13 @@
 // bimesh-studio: the desktop application. `bimesh-studio [FILES...]` opens meshes and sessions.
 #include "Studio.h"
+#include "Translations.h"
 #include "ui/MainWindow.h"
 
 #include <bimesh/stage/Stage.h>
 
 #include <QApplication>
 #include <QCommandLineParser>
-#include <QDir>
-#include <QLibraryInfo>
-#include <QLocale>
 #include <QSurfaceFormat>
-#include <QTranslator>
 
 #include <cstdio>
 #include <cstdlib>
@@ -42,16 +39,8 @@ int main(int argc, char** argv) {
   QApplication::setApplicationDisplayName(QStringLiteral("bimesh studio"));
   QApplication::setApplicationVersion(QStringLiteral(BIMESH_VERSION));
 
-  // Translations next to the executable (build tree) or in the installed share folder.
-  QTranslator qtTranslator, studioTranslator;
-  if (qtTranslator.load(QLocale(), QStringLiteral("qtbase"), QStringLiteral("_"), QLibraryInfo::path(QLibraryInfo::TranslationsPath)))
-    QApplication::installTranslator(&qtTranslator);
-  for (const QString& dir : {QApplication::applicationDirPath() + QStringLiteral("/translations"),
-                             QApplication::applicationDirPath() + QStringLiteral("/../share/bimesh/translations")})
-    if (studioTranslator.load(QLocale(), QStringLiteral("bimesh"), QStringLiteral("_"), dir)) {
-      QApplication::installTranslator(&studioTranslator);
-      break;
-    }
+  // The language chosen in View › Language, else the system's (the settings need the names above).
+  bimesh::studio::installTranslations(app, bimesh::studio::languageSetting());
 
   QCommandLineParser parser;
   parser.addPositionalArgument(QStringLiteral("files"), QApplication::translate("main", "Meshes or sessions to open"), QStringLiteral("[FILES...]"));

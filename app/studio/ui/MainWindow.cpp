@@ -16,6 +16,7 @@
 #include "ui/Icons.h"
 #include "ui/InfoDock.h"
 #include "ui/JobsBar.h"
+#include "ui/LanguageMenu.h"
 #include "ui/ModelsDock.h"
 #include "ui/PluginsDialog.h"
 #include "ui/TransformDialog.h"
@@ -396,6 +397,7 @@ void MainWindow::buildMenus() {
   viewMenu_->addSeparator();
   QMenu* docks = viewMenu_->addMenu(tr("&Panels"));
   for (QDockWidget* d : findChildren<QDockWidget*>()) docks->addAction(d->toggleViewAction());
+  viewMenu_->addMenu(new LanguageMenu(this));
 
   stagesMenu_ = menuBar()->addMenu(tr("&Stages"));
   QMenu* help = menuBar()->addMenu(tr("&Help"));
