@@ -1,5 +1,6 @@
-// The main window as a user first sees it at 1280 × 800: every toolbar button on screen, and the
-// names of a remesh → tets → smoothing chain readable in the models dock.
+// The main window as a user first sees it at 1280 × 800: every toolbar button on screen, the
+// names of a remesh → tets → smoothing chain readable in the models dock, and a cross-section
+// that can be looked at face on.
 // Offscreen: Qt3D cannot draw here, but the widgets and the camera work as on screen.
 #include "StudioTestSupport.h"
 
@@ -13,6 +14,7 @@
 #include <QAction>
 #include <QHeaderView>
 #include <QLoggingCategory>
+#include <QPushButton>
 #include <QScrollBar>
 #include <QToolBar>
 #include <QToolButton>
@@ -119,6 +121,31 @@ private slots:
     const QModelIndex last = tree->currentIndex().siblingAtColumn(0);
     QCOMPARE(last.data(Qt::EditRole).toString(), studio.document().model(smoothed)->name);
     QVERIFY(studio.document().model(smoothed)->name.startsWith(QStringLiteral("a-cell-surface · ")));
+  }
+
+  void looksAtTheCutFace() {
+    const auto dir = support::scratch("window_cut");
+    Studio studio(Studio::Plugins::None);
+    MainWindow w(studio);
+    w.resize(1280, 800);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(support::openAndWait(studio, support::writeCubeTets(dir)));
+    w.viewport()->setStandardView(Viewport::StandardView::Isometric);
+    CrossSectionDock* cut = w.crossSectionDock();
+    auto* button = cut->findChild<QPushButton*>(QStringLiteral("lookAtCut"));
+    QVERIFY(button);
+    for (int orientation : {0, 1, 2, 4}) {
+      cut->setOrientation(orientation);
+      w.viewport()->setStandardView(Viewport::StandardView::Isometric);
+      button->click();
+      QVERIFY(cut->plane().enabled);  // looking at the cut cuts
+      const Vec3 n = cut->plane().normal, view = w.viewport()->viewDirection();
+      QVERIFY2(view.dot(n) > 0.9999, qPrintable(QStringLiteral("orientation %1: view (%2, %3, %4), normal (%5, %6, %7)")
+                                                     .arg(orientation).arg(view.x()).arg(view.y()).arg(view.z())
+                                                     .arg(n.x()).arg(n.y()).arg(n.z())));
+      QCOMPARE(w.viewport()->clipPlane(), cut->plane());
+    }
   }
 };
 

@@ -51,6 +51,10 @@ CrossSectionDock::CrossSectionDock(QWidget* parent) : QWidget(parent) {
   cells_->setChecked(true);
   cells_->setToolTip(tr("Otherwise a tet mesh is cut like a hollow surface"));
   form->addRow(cells_);
+  auto* lookAtCut = new QPushButton(tr("Look at the cut face"), this);
+  lookAtCut->setObjectName(QStringLiteral("lookAtCut"));
+  lookAtCut->setToolTip(tr("Turn the camera to look straight along the plane's normal at the cut (and cut, if not yet)"));
+  form->addRow(lookAtCut);
 
   auto changed = [this] { emitPlane(); };
   connect(enabled_, &QCheckBox::toggled, this, [this](bool on) {
@@ -76,6 +80,11 @@ CrossSectionDock::CrossSectionDock(QWidget* parent) : QWidget(parent) {
     azimuth_->setEnabled(true);
     elevation_->setEnabled(true);
     emitPlane();
+  });
+  connect(lookAtCut, &QPushButton::clicked, this, [this] {
+    if (!enabled_->isChecked()) enabled_->setChecked(true);
+    // The kept half lies on the normal's side: looking along it faces the cut.
+    emit viewAlongRequested(plane().normal);
   });
   connect(azimuth_, &QDoubleSpinBox::valueChanged, this, changed);
   connect(elevation_, &QDoubleSpinBox::valueChanged, this, changed);

@@ -31,6 +31,8 @@ public:
 
 signals:
   void planeChanged(const bimesh::studio::ClipPlane& plane);
+  // "Look at the cut face": the camera should look along this direction (the plane's normal).
+  void viewAlongRequested(const bimesh::Vec3& forward);
 
 private:
   void emitPlane();

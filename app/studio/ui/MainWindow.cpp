@@ -182,6 +182,7 @@ MainWindow::MainWindow(Studio& studio, QWidget* parent) : QMainWindow(parent), s
     a_->clip->setChecked(p.enabled);
   });
   crossSection_->setViewDirectionSource([this] { return viewport_->viewDirection(); });
+  connect(crossSection_, &CrossSectionDock::viewAlongRequested, viewport_, &Viewport::lookAlong);
 
   const auto failures = studio_.plugins().failures();
   for (const PluginRecord& r : failures)

@@ -417,6 +417,15 @@ void Viewport::setStandardView(StandardView view) {
 
 Vec3 Viewport::viewDirection() const { return d->camera.forward(); }
 
+void Viewport::lookAlong(const Vec3& forward) {
+  if (forward.norm() == 0) return;
+  const Vec3 f = forward.normalized();
+  // Z up as in the standard views, Y when looking nearly along Z.
+  const Vec3 up = std::abs(f.z()) > 0.9 ? Vec3::UnitY() : Vec3::UnitZ();
+  d->camera = lookAtBox(d->sceneBounds(), -f, up, d->camera.fovDegrees, d->aspect());
+  d->applyCamera();
+}
+
 void Viewport::rotateView(double degreesRight, double degreesUp) {
   d->camera = orbit(d->camera, degreesRight / 0.4, degreesUp / 0.4);  // orbit() turns 0.4° per pixel
   d->applyCamera();

@@ -49,6 +49,8 @@ public:
   void zoomView(double factor);
   // Where the camera looks (unit vector), for a cross-section facing the viewer.
   Vec3 viewDirection() const;
+  // Looks along a direction at the whole scene, e.g. straight at a cross-section's cut face.
+  void lookAlong(const Vec3& forward);
 
   // Elements (faces or tets) of a model drawn on top in a highlight colour.
   void setHighlight(ModelId model, std::vector<std::int32_t> elements);
