@@ -1,6 +1,6 @@
 // The main window as a user first sees it at 1280 × 800: every toolbar button on screen, the
-// names of a remesh → tets → smoothing chain readable in the models dock, and a cross-section
-// that can be looked at face on.
+// names of a remesh → tets → smoothing chain readable in the models dock, a cross-section that
+// can be looked at face on, and each opened file brought into view.
 // Offscreen: Qt3D cannot draw here, but the widgets and the camera work as on screen.
 #include "StudioTestSupport.h"
 
@@ -146,6 +146,23 @@ private slots:
                                                      .arg(n.x()).arg(n.y()).arg(n.z())));
       QCOMPARE(w.viewport()->clipPlane(), cut->plane());
     }
+  }
+
+  void openedFilesComeIntoView() {
+    const auto dir = support::scratch("window_fit");
+    Studio studio(Studio::Plugins::None);
+    MainWindow w(studio);
+    w.resize(1280, 800);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    const ModelId sphere = support::openAndWait(studio, support::writeSphere(dir));  // radius 2 about the origin
+    QVERIFY(sphere);
+    QVERIFY(w.viewport()->viewCenter().norm() < 0.1);
+    studio.document().setVisible(sphere, false);
+    const ModelId map = support::openAndWait(studio, support::writeBlobMap(dir));  // 0..46 Å on each axis
+    QVERIFY(map);
+    const Vec3 centre = studio.document().model(map)->data.bounds().center();
+    QVERIFY2((w.viewport()->viewCenter() - centre).norm() < 1.0, "the camera still looks at the hidden sphere");
   }
 };
 

@@ -161,7 +161,12 @@ MainWindow::MainWindow(Studio& studio, QWidget* parent) : QMainWindow(parent), s
     studio_.log().info(tr("History: %n oldest step(s) dropped to stay within the memory budget (%1 MB freed)", nullptr, n)
                            .arg(double(bytes) / 1e6, 0, 'f', 1));
   });
-  connect(&studio_, &Studio::fileOpened, this, [this](ModelId, const QString& path) { addRecent(path); });
+  connect(&studio_, &Studio::fileOpened, this, [this](ModelId, const QString& path) {
+    addRecent(path);
+    // Bring what was opened into view: a molecule opened after a map or mesh would otherwise be
+    // a speck, or out of sight, where the camera still looks at the first model.
+    viewport_->fitToView();
+  });
   connect(&studio_, &Studio::openFailed, this, [this](const QString& path, const QString& error) {
     QMessageBox::warning(this, tr("Cannot open %1").arg(QFileInfo(path).fileName()), error);
   });

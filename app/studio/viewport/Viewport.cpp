@@ -416,6 +416,7 @@ void Viewport::setStandardView(StandardView view) {
 }
 
 Vec3 Viewport::viewDirection() const { return d->camera.forward(); }
+Vec3 Viewport::viewCenter() const { return d->camera.center; }
 
 void Viewport::lookAlong(const Vec3& forward) {
   if (forward.norm() == 0) return;

@@ -49,6 +49,8 @@ public:
   void zoomView(double factor);
   // Where the camera looks (unit vector), for a cross-section facing the viewer.
   Vec3 viewDirection() const;
+  // The point the camera looks at and turns about.
+  Vec3 viewCenter() const;
   // Looks along a direction at the whole scene, e.g. straight at a cross-section's cut face.
   void lookAlong(const Vec3& forward);
 
