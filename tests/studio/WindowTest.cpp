@@ -1,6 +1,6 @@
 // The main window as a user first sees it at 1280 × 800: every toolbar button on screen, the
-// names of a remesh → tets → smoothing chain readable in the models dock, a cross-section that
-// can be looked at face on, and each opened file brought into view.
+// stages in pipeline order, the names of a remesh → tets → smoothing chain readable in the
+// models dock, a cross-section that can be looked at face on, and each opened file in view.
 // Offscreen: Qt3D cannot draw here, but the widgets and the camera work as on screen.
 #include "StudioTestSupport.h"
 
@@ -14,6 +14,7 @@
 #include <QAction>
 #include <QHeaderView>
 #include <QLoggingCategory>
+#include <QMenu>
 #include <QPushButton>
 #include <QScrollBar>
 #include <QToolBar>
@@ -70,6 +71,24 @@ private slots:
                  qPrintable(bar->windowTitle() + QStringLiteral(": ") + a->text() + QStringLiteral(" off the window")));
       }
     }
+  }
+
+  void stagesInPipelineOrder() {
+    Studio studio(Studio::Plugins::None);
+    studio.plugins().loadFolder(BIMESH_PLUGIN_DIR);
+    MainWindow w(studio);
+    auto* bar = w.findChild<QToolBar*>(QStringLiteral("stageToolBar"));
+    QVERIFY(bar);
+    QStringList order;
+    std::vector<QString> firstStages;
+    for (QAction* a : bar->actions())
+      if (auto* button = qobject_cast<QToolButton*>(bar->widgetForAction(a))) {
+        order << button->text();
+        firstStages.push_back(button->menu()->actions().front()->objectName());
+      }
+    QCOMPARE(order.mid(0, 4), (QStringList{QStringLiteral("Molecule"), QStringLiteral("Image"), QStringLiteral("Surface"), QStringLiteral("Volume mesh")}));
+    QCOMPARE(firstStages.at(2), QStringLiteral("stage:surface.remesh"));  // before coarsen, delete faces...
+    QCOMPARE(firstStages.at(3), QStringLiteral("stage:tet.generate"));
   }
 
   void chainNamesAreReadable() {

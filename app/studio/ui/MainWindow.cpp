@@ -1,5 +1,6 @@
 #include "ui/MainWindow.h"
 
+#include "PipelineOrder.h"
 #include "StageText.h"
 #include "Studio.h"
 #include "document/Transform.h"
@@ -47,6 +48,7 @@
 #include <QUndoView>
 #include <QVBoxLayout>
 
+#include <algorithm>
 #include <map>
 
 namespace bimesh::studio {
@@ -440,6 +442,15 @@ void MainWindow::buildStageMenus() {
   // Every stage the plugins provide, grouped by category; nothing here knows a stage by name.
   std::map<QString, std::vector<StagePtr>> byCategory;
   for (const StagePtr& s : studio_.registry().stages()) byCategory[stageCategory(s->info())].push_back(s);
+  // Left to right and top to bottom in pipeline order (molecule, image, surface: remesh first,
+  // volume mesh), then the other categories by name and stages by id.
+  const auto rank = [](const StagePtr& s) { return pipelineRank(s->info().id); };
+  std::vector<std::pair<int, QString>> categories;
+  for (auto& [category, stages] : byCategory) {
+    std::stable_sort(stages.begin(), stages.end(), [&](const StagePtr& a, const StagePtr& b) { return rank(a) < rank(b); });
+    categories.emplace_back(rank(stages.front()), category);
+  }
+  std::sort(categories.begin(), categories.end());
   // The stages share the first row with the file buttons, and the view and selection tools get
   // a row of their own: in one row they overflow a 1280 px window and hide the last stages.
   auto* stageBar = new QToolBar(tr("Stages"), this);
@@ -450,7 +461,8 @@ void MainWindow::buildStageMenus() {
   stageBar->setIconSize(QSize(22, 22));
   stageBar->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
   if (byCategory.empty()) stagesMenu_->addAction(tr("(no stage plugins loaded)"))->setEnabled(false);
-  for (const auto& [category, stages] : byCategory) {
+  for (const auto& [categoryRank, category] : categories) {
+    const std::vector<StagePtr>& stages = byCategory[category];
     QMenu* menu = stagesMenu_->addMenu(icons::category(category), category);
     for (const StagePtr& s : stages) {
       const StageInfo& info = s->info();
