@@ -15,16 +15,19 @@ int pipelineRank(const std::string& stageId) {
   return int(std::find(kPipeline.begin(), kPipeline.end(), stageId) - kPipeline.begin());
 }
 
-StagePtr stageFor(const StageRegistry& registry, DataKind kind) {
-  StagePtr best, any;
+StagePtr stageFor(const StageRegistry& registry, DataKind kind, const std::string& madeBy) {
+  const int after = madeBy.empty() ? -1 : pipelineRank(madeBy);
+  StagePtr next, best, any;
   for (const StagePtr& s : registry.stages()) {  // by id, so ties go to the first id
     const StageInfo& info = s->info();
     if (info.inputs.empty() || !accepts(info.inputs.front().kinds, kind)) continue;
     if (!any) any = s;
     if (info.inputs.front().kinds != kinds(kind)) continue;
-    if (!best || pipelineRank(info.id) < pipelineRank(best->info().id)) best = s;
+    const int rank = pipelineRank(info.id);
+    if (!best || rank < pipelineRank(best->info().id)) best = s;
+    if (rank > after && rank < int(kPipeline.size()) && (!next || rank < pipelineRank(next->info().id))) next = s;
   }
-  return best ? best : any;
+  return next ? next : best ? best : any;
 }
 
 }  // namespace bimesh::studio

@@ -12,8 +12,9 @@ namespace bimesh::studio {
 
 // Position in the pipeline; stages outside it all share the rank after the last one.
 int pipelineRank(const std::string& stageId);
-// The stage to offer for data of a kind: the earliest in the pipeline whose first input takes
-// exactly that kind, else the first by id that takes exactly it, else the first that takes it.
-StagePtr stageFor(const StageRegistry& registry, DataKind kind);
+// The stage to offer for data of a kind: the pipeline's next step after the stage that made it
+// (`madeBy`, empty for data read from a file), else the earliest in the pipeline whose first
+// input takes exactly that kind, else the first by id that takes exactly it, or takes it at all.
+StagePtr stageFor(const StageRegistry& registry, DataKind kind, const std::string& madeBy = {});
 
 }  // namespace bimesh::studio

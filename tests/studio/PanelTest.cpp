@@ -236,6 +236,16 @@ private slots:
       QCOMPARE(r.inputs.size(), std::size_t(1));
       QCOMPARE(r.inputs.front().second, id);
     }
+    // A result offers the pipeline's next step: a remeshed surface its tets, tets their smoothing.
+    const ModelId sphere = studio.document().models().front().id;
+    auto remeshed = support::runAndWait(studio, {"surface.remesh", {{"surface", sphere}}, {{"resolution", std::int64_t(16)}}, false}, 60000);
+    QVERIFY(remeshed.committed);
+    panel.setCurrentModel(studio.document().models().back().id);
+    QCOMPARE(panel.stageId(), QStringLiteral("tet.generate"));
+    auto tets = support::runAndWait(studio, panel.request(), 60000);
+    QVERIFY(tets.committed);
+    panel.setCurrentModel(studio.document().models().back().id);
+    QCOMPARE(panel.stageId(), QStringLiteral("tet.smooth"));
   }
 
   void missingInputIsReportedNotRun() {

@@ -260,12 +260,15 @@ void StagePanel::updateDiagonal() {
 
 void StagePanel::setCurrentModel(ModelId id) {
   current_ = id;
-  // Until the user picks a stage, show the one that comes next for this model: the pipeline's
-  // (surface.remesh for a surface, tet.smooth for tets...), else one that takes its kind.
+  // Until the user picks a stage, show the one that comes next for this model in the pipeline
+  // (surface.remesh for a surface, tet.generate for a remeshed one...), else one for its kind.
   const Model* m = studio_.document().model(id);
   StagePtr stage = studio_.registry().find(stageId_.toStdString());
   if (!userChose_ && m && m->data.kind() != DataKind::Selection) {
-    if (StagePtr next = stageFor(studio_.registry(), m->data.kind()); next && next != stage) {
+    const Provenance& provenance = studio_.document().provenance();
+    const DataNode* node = provenance.node(m->node);
+    const std::string madeBy = node && node->kind == DataNode::Kind::Stage ? provenance.runs().at(std::size_t(node->run)).stage : std::string();
+    if (StagePtr next = stageFor(studio_.registry(), m->data.kind(), madeBy); next && next != stage) {
       setStage(QString::fromStdString(next->info().id));
       userChose_ = false;
       stage = next;
