@@ -134,9 +134,9 @@ TEST(Coarsen, DecimateToATenthWithinHalfAPercent) {
   ASSERT_TRUE(q.genus);
   EXPECT_EQ(*q.genus, 1);
   EXPECT_LE(q.triangles, 11000u);
-  // The bound is 20°; the angle repair after decimation stays within the error bound and leaves
-  // a few angles just below it (19.6°, measured). method=isotropic meets it (next test).
-  EXPECT_GE(q.minAngle, 19.0);
+  // The bound is 20°: what the decimation leaves below it, the angle repair lifts, within the
+  // error bound.
+  EXPECT_GE(q.minAngle, 20.0);
   EXPECT_LE(test::relativeHausdorff(torus, m), 0.005);
 }
 

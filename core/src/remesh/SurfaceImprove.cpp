@@ -600,12 +600,22 @@ AngleRepairReport repairAngles(SurfaceMesh& mesh, const AngleRepairOptions& opti
         }
       }
       if (done) continue;
-      // 2. Move one of its vertices.
-      for (VH v : faceVertices(mesh, f)) {
-        if (relocate(mesh, v, score, shape, creases)) {
-          ++report.moves;
-          done = true;
-          break;
+      // 2. Move one of its vertices; when the vertex's other faces block that, move their far
+      // corners first (each such move must better its own star) and try again.
+      for (int reach = 0; reach < 2 && !done; ++reach) {
+        const auto corners = faceVertices(mesh, f);
+        for (VH v : corners) {
+          if (reach == 1) {
+            std::vector<VH> ring;
+            for (VH w : mesh.vv_range(v))
+              if (std::find(corners.begin(), corners.end(), w) == corners.end()) ring.push_back(w);
+            for (VH w : ring) report.moves += relocate(mesh, w, score, shape, creases);
+          }
+          if (relocate(mesh, v, score, shape, creases)) {
+            ++report.moves;
+            done = true;
+            break;
+          }
         }
       }
       if (done && faceScore(f) >= 1.0) continue;
