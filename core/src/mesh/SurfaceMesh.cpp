@@ -2,6 +2,8 @@
 #include <bimesh/mesh/SurfaceMesh.h>
 
 #include <OpenMesh/Core/System/omstream.hh>
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
 #include <tbb/parallel_sort.h>
 
 #include <algorithm>
@@ -29,27 +31,57 @@ struct Orientation {
   std::vector<char> flip;  // per face: store reversed
 };
 
-// Orients every edge-connected part consistently across its manifold edges, keeping the
-// orientation the majority of its faces have.
-Orientation orientConsistently(const std::vector<Triangle>& F, const std::vector<char>& valid) {
-  struct EdgeRef {
-    std::uint64_t key;
-    std::uint32_t face;
-    bool forward;
-  };
-  std::vector<EdgeRef> edges;
-  edges.reserve(3 * F.size());
+// A triangle side as the file has it: its vertices as a key (low << 32 | high), its face, which
+// side of the face (k: from corner k to corner k + 1), and whether it runs low to high.
+struct EdgeRef {
+  std::uint64_t key;
+  std::uint32_t face;
+  std::uint8_t side;
+  bool forward;
+};
+
+// The sides of the valid faces, sorted by key, then face and side. Bucketed by their low
+// vertex (a counting sort) and each bucket sorted on its own: linear, where one sort of three
+// sides per face was the slowest step of building big meshes.
+std::vector<EdgeRef> sortedSides(const std::vector<Triangle>& F, const std::vector<char>& valid, std::size_t vertexCount) {
+  std::vector<std::uint32_t> start(vertexCount + 1, 0);
   for (std::uint32_t f = 0; f < F.size(); ++f) {
     if (!valid[f]) continue;
-    for (int k = 0; k < 3; ++k) {
-      const std::uint32_t a = F[f][k], b = F[f][(k + 1) % 3];
-      edges.push_back({a < b ? (std::uint64_t(a) << 32 | b) : (std::uint64_t(b) << 32 | a), f, a < b});
+    for (int k = 0; k < 3; ++k) ++start[std::uint32_t(std::min(F[f][k], F[f][(k + 1) % 3])) + 1];
+  }
+  for (std::size_t v = 1; v <= vertexCount; ++v) start[v] += start[v - 1];
+  std::vector<EdgeRef> edges(start[vertexCount]);
+  {
+    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+    for (std::uint32_t f = 0; f < F.size(); ++f) {
+      if (!valid[f]) continue;
+      for (int k = 0; k < 3; ++k) {
+        const std::uint32_t a = F[f][k], b = F[f][(k + 1) % 3], lo = std::min(a, b), hi = std::max(a, b);
+        edges[fill[lo]++] = {std::uint64_t(lo) << 32 | hi, f, std::uint8_t(k), a < b};
+      }
     }
   }
-  // A total order, so the parallel sort gives the same result every time.
-  tbb::parallel_sort(edges.begin(), edges.end(), [](const EdgeRef& x, const EdgeRef& y) {
-    return x.key != y.key ? x.key < y.key : x.face < y.face;
+  // Within a bucket the sides are in face order already: a stable sort by key keeps it.
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, vertexCount, 4096), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t v = r.begin(); v < r.end(); ++v)
+      std::stable_sort(edges.begin() + start[v], edges.begin() + start[v + 1],
+                       [](const EdgeRef& x, const EdgeRef& y) { return x.key < y.key; });
   });
+  return edges;
+}
+
+// Orients every edge-connected part consistently across its manifold edges, keeping the
+// orientation the majority of its faces have.
+Orientation orientConsistently(const std::vector<Triangle>& F, const std::vector<EdgeRef>& edges) {
+  Orientation o;
+  o.flip.assign(F.size(), 0);
+  // Most files are oriented already: nothing to search then.
+  bool consistent = true;
+  for (std::size_t i = 0; consistent && i + 1 < edges.size(); ++i)
+    if (edges[i].key == edges[i + 1].key && (i + 2 == edges.size() || edges[i + 2].key != edges[i].key) &&
+        (i == 0 || edges[i - 1].key != edges[i].key))
+      consistent = edges[i].forward != edges[i + 1].forward;
+  if (consistent) return o;
   // Neighbours across manifold edges; `same` when both traverse the edge the same way.
   std::vector<std::uint32_t> offsets(F.size() + 1, 0);
   std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;  // (f, g | same << 31)
@@ -70,13 +102,13 @@ Orientation orientConsistently(const std::vector<Triangle>& F, const std::vector
     std::vector<std::uint32_t> fill(offsets.begin(), offsets.end() - 1);
     for (const auto& p : pairs) adj[fill[p.first]++] = p.second;
   }
-  Orientation o;
-  o.flip.assign(F.size(), 0);
   std::vector<std::uint32_t> order;  // breadth-first, part by part
   order.reserve(F.size());
   std::vector<char> seen(F.size(), 0);
+  std::vector<char> hasSide(F.size(), 0);
+  for (const EdgeRef& e : edges) hasSide[e.face] = 1;
   for (std::uint32_t seed = 0; seed < F.size(); ++seed) {
-    if (!valid[seed] || seen[seed]) continue;
+    if (!hasSide[seed] || seen[seed]) continue;
     const std::size_t begin = order.size();
     seen[seed] = 1;
     order.push_back(seed);
@@ -98,6 +130,122 @@ Orientation orientConsistently(const std::vector<Triangle>& F, const std::vector
   return o;
 }
 
+
+// The common case, every file a mesher wrote: once oriented, each edge has one face on each
+// side (or one, on a border) and each vertex's faces form one fan. Then the halfedges are linked
+// directly, in linear time, instead of face by face (OpenMesh's add_face searches each vertex's
+// fan, and for millions of faces that dominates reading and iso-surfacing). Returns false, with
+// the mesh untouched, when the surface is not like that; the general path handles it.
+bool buildManifold(const TriangleArrays& arrays, const std::vector<char>& valid, std::vector<EdgeRef> edges,
+                   const Orientation& orient, SurfaceMesh& mesh) {
+  const std::vector<Triangle>& F = arrays.triangles;
+  const std::size_t n = arrays.points.size();
+  constexpr std::uint32_t kNone = ~0u;
+  if (3 * F.size() >= kNone || n >= kNone) return false;
+  // Corners c = 3 f + k of the oriented faces; corner c is also the halfedge from its vertex to
+  // the next corner's.
+  auto orientedSide = [&](const EdgeRef& e) { return 3 * e.face + (orient.flip[e.face] ? 2u - e.side : e.side); };
+  auto vertexAt = [&](std::uint32_t c) {
+    const std::uint32_t f = c / 3, k = c % 3;
+    return std::uint32_t(F[f][orient.flip[f] && k != 0 ? 3 - k : k]);
+  };
+  std::vector<std::uint32_t> opposite(3 * F.size(), kNone);
+  for (std::size_t i = 0; i < edges.size();) {
+    std::size_t j = i + 1;
+    while (j < edges.size() && edges[j].key == edges[i].key) ++j;
+    if (j - i > 2) return false;
+    if (j - i == 2) {
+      const bool forwardI = edges[i].forward != bool(orient.flip[edges[i].face]);
+      const bool forwardJ = edges[i + 1].forward != bool(orient.flip[edges[i + 1].face]);
+      if (forwardI == forwardJ) return false;  // the part could not be oriented
+      const std::uint32_t a = orientedSide(edges[i]), b = orientedSide(edges[i + 1]);
+      opposite[a] = b;
+      opposite[b] = a;
+    }
+    i = j;
+  }
+  edges = {};  // the biggest array here: gone before the mesh takes its memory
+  // Each vertex's faces must be one fan: walking around it from its border side (if it has
+  // one) must meet every face at it.
+  auto next = [](std::uint32_t c) { return c - c % 3 + (c + 1) % 3; };
+  auto previous = [](std::uint32_t c) { return c - c % 3 + (c + 2) % 3; };
+  // Per vertex: a corner at it, the border side leaving it and the one entering it (if any).
+  std::vector<std::uint32_t> anyOut(n, kNone), borderOut(n, kNone), borderIn(n, kNone), faceCount(n, 0);
+  for (std::uint32_t f = 0; f < F.size(); ++f) {
+    if (!valid[f]) continue;
+    for (std::uint32_t c = 3 * f; c < 3 * f + 3; ++c) {
+      const std::uint32_t v = vertexAt(c);
+      ++faceCount[v];
+      if (anyOut[v] == kNone) anyOut[v] = c;
+      if (opposite[c] == kNone) {
+        const std::uint32_t w = vertexAt(next(c));
+        if (borderOut[v] != kNone || borderIn[w] != kNone) return false;  // two border sides: fans meet there
+        borderOut[v] = c;
+        borderIn[w] = c;
+      }
+    }
+  }
+  const bool oneFanEach = tbb::parallel_reduce(
+      tbb::blocked_range<std::size_t>(0, n, 16384), true,
+      [&](const tbb::blocked_range<std::size_t>& range, bool ok) {
+        for (std::size_t v = range.begin(); ok && v < range.end(); ++v) {
+          if (anyOut[v] == kNone) continue;
+          const std::uint32_t start = borderOut[v] != kNone ? borderOut[v] : anyOut[v];
+          std::uint32_t c = start, visited = 0;
+          while (true) {
+            if (++visited > faceCount[v]) break;
+            const std::uint32_t p = opposite[previous(c)];
+            if (p == kNone || p == start) break;
+            c = p;
+          }
+          ok = visited == faceCount[v];
+        }
+        return ok;
+      },
+      [](bool a, bool b) { return a && b; });
+  if (!oneFanEach) return false;
+
+  // Edges numbered as add_face would create them: face by face, side by side; faces in file
+  // order. Then every element is written in place (in parallel: each write is its own slot).
+  std::vector<std::uint32_t> halfedgeOf(3 * F.size(), kNone), faceIndex(F.size(), kNone);
+  std::uint32_t edgeCount = 0, facesKept = 0;
+  for (std::uint32_t c = 0; c < 3 * F.size(); ++c) {
+    if (!valid[c / 3]) continue;
+    if (c % 3 == 0) faceIndex[c / 3] = facesKept++;
+    if (halfedgeOf[c] != kNone) continue;
+    halfedgeOf[c] = 2 * edgeCount;
+    if (opposite[c] != kNone) halfedgeOf[opposite[c]] = 2 * edgeCount + 1;
+    ++edgeCount;
+  }
+  mesh.resize(n, edgeCount, facesKept);
+  using VH = SurfaceMesh::VertexHandle;
+  auto halfedge = [&](std::uint32_t c) { return SurfaceMesh::HalfedgeHandle(int(halfedgeOf[c])); };
+  tbb::parallel_for(std::size_t(0), n, [&](std::size_t v) { mesh.set_point(VH(int(v)), SurfaceMesh::toPoint(arrays.points[v])); });
+  tbb::parallel_for(std::uint32_t(0), std::uint32_t(F.size()), [&](std::uint32_t f) {
+    if (!valid[f]) return;
+    const SurfaceMesh::FaceHandle fh(int(faceIndex[f]));
+    mesh.set_halfedge_handle(fh, halfedge(3 * f + 2));  // as add_face: its vertices start at corner 0
+    for (std::uint32_t c = 3 * f; c < 3 * f + 3; ++c) {
+      const auto h = halfedge(c);
+      mesh.set_vertex_handle(h, VH(int(vertexAt(next(c)))));
+      mesh.set_face_handle(h, fh);
+      mesh.set_next_halfedge_handle(h, halfedge(next(c)));
+      // c runs a -> b with no face beyond: its far side runs b -> a.
+      if (opposite[c] == kNone) mesh.set_vertex_handle(mesh.opposite_halfedge_handle(h), VH(int(vertexAt(c))));
+    }
+  });
+  // A border vertex's outgoing halfedge is its border one, as OpenMesh expects.
+  tbb::parallel_for(std::size_t(0), n, [&](std::size_t v) {
+    if (anyOut[v] == kNone) return;
+    mesh.set_halfedge_handle(VH(int(v)), borderIn[v] == kNone ? halfedge(anyOut[v]) : mesh.opposite_halfedge_handle(halfedge(borderIn[v])));
+  });
+  // Border halfedges link up around each hole: the far side of c (b -> a) goes on out of a.
+  tbb::parallel_for(std::uint32_t(0), std::uint32_t(3 * F.size()), [&](std::uint32_t c) {
+    if (!valid[c / 3] || opposite[c] != kNone) return;
+    mesh.set_next_halfedge_handle(mesh.opposite_halfedge_handle(halfedge(c)), mesh.halfedge_handle(VH(int(vertexAt(c)))));
+  });
+  return true;
+}
 }  // namespace
 
 Vec3 SurfaceMesh::unitNormal(FaceHandle f) const {
@@ -133,7 +281,28 @@ void buildSurfaceMesh(const TriangleArrays& arrays, SurfaceMesh& mesh, SurfaceBu
       ++rep.droppedDegenerate;
     }
   }
-  const Orientation orient = orientConsistently(F, valid);
+  std::vector<EdgeRef> sides = sortedSides(F, valid, n);
+  const Orientation orient = orientConsistently(F, sides);
+  auto recordFlippedFaces = [&](const std::vector<SurfaceMesh::FaceHandle>& flippedFaces) {
+    if (flippedFaces.empty()) return;
+    OpenMesh::FPropHandleT<bool> flipped;
+    mesh.add_property(flipped, SurfaceMesh::kFlippedProperty);
+    for (auto fh : mesh.faces()) mesh.property(flipped, fh) = false;
+    for (auto fh : flippedFaces) mesh.property(flipped, fh) = true;
+    rep.flippedFaces = flippedFaces.size();
+  };
+  if (buildManifold(arrays, valid, std::move(sides), orient, mesh)) {
+    std::vector<SurfaceMesh::FaceHandle> flippedFaces;
+    int face = 0;
+    for (std::size_t f = 0; f < F.size(); ++f)
+      if (valid[f]) {
+        if (orient.flip[f]) flippedFaces.emplace_back(face);
+        ++face;
+      }
+    recordFlippedFaces(flippedFaces);
+    for (auto v : mesh.vertices()) rep.unreferencedVertices += !mesh.halfedge_handle(v).is_valid();
+    return;
+  }
 
   mesh.reserve(n, 3 * F.size() / 2, F.size());
   std::vector<SurfaceMesh::VertexHandle> handles(n);
@@ -193,13 +362,7 @@ void buildSurfaceMesh(const TriangleArrays& arrays, SurfaceMesh& mesh, SurfaceBu
     }
     if (orient.flip[f]) flippedFaces.push_back(added);
   }
-  if (!flippedFaces.empty()) {
-    OpenMesh::FPropHandleT<bool> flipped;
-    mesh.add_property(flipped, SurfaceMesh::kFlippedProperty);
-    for (auto fh : mesh.faces()) mesh.property(flipped, fh) = false;
-    for (auto fh : flippedFaces) mesh.property(flipped, fh) = true;
-    rep.flippedFaces = flippedFaces.size();
-  }
+  recordFlippedFaces(flippedFaces);
   for (std::size_t i = 0; i < n; ++i)
     if (!used[i]) ++rep.unreferencedVertices;
 }
