@@ -53,7 +53,8 @@ QualityDock::QualityDock(Document& doc, QualityCache& cache, QWidget* parent)
 
   chart_->chart = new QChart;
   chart_->chart->legend()->hide();
-  chart_->chart->setMargins(QMargins(2, 2, 2, 2));
+  // Room on the right for the half of the "180°" label that hangs past the plot.
+  chart_->chart->setMargins(QMargins(2, 2, 14, 2));
   chart_->chart->setAnimationOptions(QChart::NoAnimation);
   chart_->view = new QChartView(chart_->chart, this);
   chart_->view->setObjectName(QStringLiteral("histogram"));
@@ -161,6 +162,8 @@ void QualityDock::rebuildChart() {
   y->setRange(0, double(most) * 1.08);
   y->setLabelFormat(QStringLiteral("%d"));
   y->setTickCount(5);
+  y->applyNiceNumbers();  // round ticks (100000, 200000...) instead of fractions of the tallest bar
+  const double top = y->max();
   // Labels with a degree sign: a category axis with its labels on the values.
   auto* degrees = new QCategoryAxis;
   degrees->setRange(0, 180);
@@ -178,7 +181,7 @@ void QualityDock::rebuildChart() {
   auto marker = [&](double at, const QColor& color) {
     auto* line = new QLineSeries;
     line->append(at, 0);
-    line->append(at, double(most) * 1.08);
+    line->append(at, top);
     line->setPen(QPen(color, 2, Qt::DashLine));
     chart->addSeries(line);
     line->attachAxis(degrees);
