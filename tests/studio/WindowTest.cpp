@@ -10,7 +10,6 @@
 #include "ui/ModelsDock.h"
 #include "viewport/Viewport.h"
 
-#include <QAbstractItemDelegate>
 #include <QAction>
 #include <QHeaderView>
 #include <QLoggingCategory>
@@ -112,6 +111,14 @@ private slots:
     QTreeView* tree = w.modelsDock()->view();
     QAbstractItemModel* model = tree->model();
     QCOMPARE(tree->horizontalScrollBar()->isVisible(), false);
+    // The sizes get what the names leave; that must hold those of the user guide's inputs, which
+    // are longer than this sphere's.
+    const int sizeColumn = tree->columnWidth(1);
+    int exampleSizes = 0;
+    for (const char* size : {"60938 triangles", "1047345 tets", "20×20×20 voxels"})
+      exampleSizes = std::max(exampleSizes, tree->fontMetrics().horizontalAdvance(QString::fromUtf8(size)));
+    exampleSizes += 2 * tree->style()->pixelMetric(QStyle::PM_FocusFrameHMargin) + 8;
+    const int exampleShortfall = std::max(0, exampleSizes - sizeColumn);
     for (ModelId id : {surface, remeshed, tets, smoothed}) {
       QModelIndex name;
       for (QModelIndex i = model->index(0, 0); i.isValid();) {  // walk down the chain
@@ -124,12 +131,9 @@ private slots:
       QVERIFY(name.isValid());
       const QString shown = name.data().toString();
       QVERIFY2(!shown.startsWith(QStringLiteral("a-cell-surface · ")) || id == surface, qPrintable(shown));
-      QStyleOptionViewItem option;
-      option.initFrom(tree);
-      option.features |= QStyleOptionViewItem::HasDisplay | QStyleOptionViewItem::HasDecoration | QStyleOptionViewItem::HasCheckIndicator;
-      const int wanted = tree->itemDelegateForIndex(name)->sizeHint(option, name).width();
-      const QRect rect = tree->visualRect(name);
-      QVERIFY2(rect.width() >= wanted, qPrintable(QStringLiteral("%1: %2 px of %3").arg(shown).arg(rect.width()).arg(wanted)));
+      const int wanted = tree->sizeHintForIndex(name).width();  // check box, swatch and text, as drawn
+      const int width = tree->visualRect(name).width() - exampleShortfall;
+      QVERIFY2(width >= wanted, qPrintable(QStringLiteral("%1: %2 px of %3").arg(shown).arg(width).arg(wanted)));
       const QModelIndex size = name.siblingAtColumn(1);
       const QRect sizeRect = tree->visualRect(size);
       QVERIFY2(sizeRect.right() <= tree->viewport()->width(), qPrintable(size.data().toString() + QStringLiteral(" is cut off")));

@@ -359,7 +359,7 @@ void MainWindow::buildDocks() {
   setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);
   setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
   resizeDocks({infoDock}, {150}, Qt::Vertical);
-  resizeDocks({panelDock_, findChild<QDockWidget*>(QStringLiteral("modelsDock"))}, {390, 310}, Qt::Horizontal);
+  resizeDocks({panelDock_, findChild<QDockWidget*>(QStringLiteral("modelsDock"))}, {390, 340}, Qt::Horizontal);
   connect(models_, &ModelsDock::currentModelChanged, this, &MainWindow::setCurrentModel);
 }
 

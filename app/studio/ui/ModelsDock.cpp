@@ -23,13 +23,14 @@ ModelsDock::ModelsDock(Document& doc, QWidget* parent) : QWidget(parent), doc_(d
   view_->setSelectionMode(QAbstractItemView::ExtendedSelection);
   view_->setEditTriggers(QAbstractItemView::EditKeyPressed | QAbstractItemView::DoubleClicked);
   view_->setContextMenuPolicy(Qt::CustomContextMenu);
-  view_->header()->setStretchLastSection(false);
-  view_->header()->setSectionResizeMode(ModelTreeModel::Name, QHeaderView::Stretch);
-  view_->header()->setSectionResizeMode(ModelTreeModel::Summary, QHeaderView::ResizeToContents);
+  // Names come first: their column fits the longest, the sizes take what is left (and the
+  // view scrolls sideways only when a chain is very deep).
+  view_->header()->setStretchLastSection(true);
+  view_->header()->setSectionResizeMode(ModelTreeModel::Name, QHeaderView::ResizeToContents);
   view_->setUniformRowHeights(true);
   // Each stage nests its result one level deeper: a narrower step keeps a remesh → tets →
   // smoothing chain readable in the dock's default width.
-  view_->setIndentation(14);
+  view_->setIndentation(12);
 
   auto* buttons = new QHBoxLayout;
   auto addButton = [&](const QIcon& icon, const QString& tip, auto slot) {
