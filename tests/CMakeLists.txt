@@ -118,7 +118,7 @@ if(BIMESH_BUILD_STUDIO AND TARGET bimesh_studio_lib)
   set_tests_properties(studio.smoke PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77
     ENVIRONMENT "QT3D_RENDERER=opengl;LIBGL_ALWAYS_SOFTWARE=1")
 
-  # Not a test: takes the screenshots in docs/screenshots (see StudioTour.cpp).
+  # Not a test: takes the screenshots in docs/images (scripts/docs-screenshots runs it; see StudioTour.cpp).
   add_executable(bimesh_studio_tour EXCLUDE_FROM_ALL studio/StudioTour.cpp)
   target_link_libraries(bimesh_studio_tour PRIVATE bimesh_studio_lib Qt6::Test bimesh_warnings)
 endif()

@@ -1,9 +1,13 @@
-// Not a test: drives bimesh-studio through a few typical states and takes a screenshot of each
-// (import -window root), for docs/screenshots. Run it under Xvfb:
+// Not a test: drives bimesh-studio through typical states and takes a screenshot of each (import
+// -window root). Run it under Xvfb:
 //   xvfb-run -a -s '-screen 0 1280x800x24' bimesh_studio_tour OUTDIR EXAMPLE.off [TETS.ele]
 //   ... bimesh_studio_tour --chain OUTDIR EXAMPLE.off   (remesh, tets, smoothing from the menus)
+//   ... bimesh_studio_tour --guide OUTDIR WORKDIR EXAMPLE.off MAP.mrc MOLECULE.pdb
+//       (the user guide's pictures, docs/images: scripts/docs-screenshots runs it)
 #include "Studio.h"
+#include "panel/ParamEditors.h"
 #include "panel/StagePanel.h"
+#include "session/PipelineExport.h"
 #include "quality/QualityDock.h"
 #include "selection/SelectionController.h"
 #include "ui/CrossSectionDock.h"
@@ -27,6 +31,8 @@
 #include <QUndoStack>
 
 #include <cstdio>
+#include <functional>
+#include <map>
 
 using namespace bimesh;
 using namespace bimesh::studio;
@@ -35,8 +41,9 @@ namespace {
 
 QString outDir;
 
+// Waits ignore timeouts: a picture of a state that never settled still shows what went wrong.
 void settle(MainWindow& w, int ms = 600) {
-  QTest::qWaitFor([&] { return !w.viewport()->isBusy(); }, 120000);
+  (void)QTest::qWaitFor([&] { return !w.viewport()->isBusy(); }, 120000);
   QTest::qWait(ms);
   w.viewport()->grabFrame(5000);  // render at least one frame with everything in place
   QTest::qWait(200);
@@ -59,7 +66,7 @@ ModelId open(Studio& studio, MainWindow& w, const QString& path) {
   ModelId id = 0;
   auto c = QObject::connect(&studio, &Studio::fileOpened, [&](ModelId m) { id = m; });
   w.openPaths({path});
-  QTest::qWaitFor([&] { return id != 0; }, 120000);
+  (void)QTest::qWaitFor([&] { return id != 0; }, 120000);
   QObject::disconnect(c);
   return id;
 }
@@ -90,7 +97,7 @@ int probe(MainWindow& w, Studio& studio, const QStringList& files) {
     t.start();
     const ModelId id = open(studio, w, f);
     const qint64 loaded = t.elapsed();
-    QTest::qWaitFor([&] { return !w.viewport()->isBusy(); }, 600000);
+    (void)QTest::qWaitFor([&] { return !w.viewport()->isBusy(); }, 600000);
     std::printf("%s: read in %lld ms, drawn after %lld ms, longest GUI stall %lld ms\n", qPrintable(f), loaded,
                 t.elapsed(), stall.worst);
     if (studio.document().model(id)->data.kind() == DataKind::TetMesh) {
@@ -101,14 +108,14 @@ int probe(MainWindow& w, Studio& studio, const QStringList& files) {
         w.crossSectionDock()->setDepth(depth);
         QTest::qWait(30);
       }
-      QTest::qWaitFor([&] { return !w.viewport()->isBusy(); }, 600000);
+      (void)QTest::qWaitFor([&] { return !w.viewport()->isBusy(); }, 600000);
       std::printf("  5 cross-section depths: settled after %lld ms, longest GUI stall %lld ms\n", t.elapsed(), stall.worst);
       w.crossSectionDock()->setEnabledCut(false);
     }
     stall.worst = 0;
     t.restart();
     w.viewport()->setQualityColors(true);
-    QTest::qWaitFor([&] { return !w.viewport()->isBusy(); }, 600000);
+    (void)QTest::qWaitFor([&] { return !w.viewport()->isBusy(); }, 600000);
     std::printf("  quality colours: after %lld ms, longest GUI stall %lld ms\n", t.elapsed(), stall.worst);
     w.viewport()->setQualityColors(false);
     studio.document().removeModels({id});
@@ -146,11 +153,11 @@ int chain(MainWindow& w, Studio& studio, const QString& example) {
         ok = k;
       });
       w.stagePanel()->runButton()->click();
-      QTest::qWaitFor([&] { return done; }, 2000);
+      (void)QTest::qWaitFor([&] { return done; }, 2000);
       QElapsedTimer t;
       t.start();
       if (!done) w.stagePanel()->cancelButton()->click();
-      QTest::qWaitFor([&] { return done; }, 600000);
+      (void)QTest::qWaitFor([&] { return done; }, 600000);
       QObject::disconnect(c);
       std::printf("%s cancelled: stopped %lld ms after Cancel, committed=%d, models %zu -> %zu, undo steps %d -> %d\n", id,
                   t.elapsed(), int(ok), models, doc.models().size(), undoCount, doc.undoStack()->count());
@@ -164,13 +171,13 @@ int chain(MainWindow& w, Studio& studio, const QString& example) {
     t.start();
     Stall stall;
     w.stagePanel()->runButton()->click();
-    QTest::qWaitFor([&] { return finished || t.elapsed() > 3000; }, 10000);
+    (void)QTest::qWaitFor([&] { return finished || t.elapsed() > 3000; }, 10000);
     const QString running = QStringLiteral("c%1a-%2-running.png").arg(n, 2, 10, QLatin1Char('0')).arg(QLatin1String(id));
     const qint64 stallBeforeShot = stall.worst;
     if (!finished) shot(qPrintable(running));
     stall.worst = stallBeforeShot;  // the screenshot itself blocks the GUI thread
     stall.last = stall.clock.elapsed();
-    QTest::qWaitFor([&] { return finished; }, 1800000);
+    (void)QTest::qWaitFor([&] { return finished; }, 1800000);
     QObject::disconnect(c);
     std::printf("%s: %s after %lld ms, longest GUI stall %lld ms\n", id, committed ? "committed" : "NOT committed", t.elapsed(),
                 stall.worst);
@@ -193,7 +200,7 @@ int chain(MainWindow& w, Studio& studio, const QString& example) {
   w.viewport()->setQualityColors(true);
   w.findChild<QWidget*>(QStringLiteral("qualityLegend"))->show();
   raise(w, "qualityDock");
-  QTest::qWaitFor([&] { return !w.qualityDock()->bars().empty(); }, 120000);
+  (void)QTest::qWaitFor([&] { return !w.qualityDock()->bars().empty(); }, 120000);
   settle(w);
   shot("c06-tets-cut-quality.png");
   {
@@ -218,6 +225,244 @@ int chain(MainWindow& w, Studio& studio, const QString& example) {
   return 0;
 }
 
+
+// --guide: the pictures of docs/user-guide.md. Everything is done as a user would: stages chosen
+// from the Stages menu, parameters set in the panel, Run clicked; views from the toolbar actions
+// and the cross-section dock. Prints what it saw for the captions.
+
+bool waitUntil(const std::function<bool()>& done, int ms, const char* what) {
+  if (QTest::qWaitFor(done, ms)) return true;
+  std::printf("timed out after %d ms waiting for %s\n", ms, what);
+  return false;
+}
+
+QAction* actionNamed(MainWindow& w, const char* text) {
+  for (QAction* a : w.findChildren<QAction*>())
+    if (a->text() == QString::fromUtf8(text)) return a;
+  std::printf("no action %s\n", text);
+  return nullptr;
+}
+
+void setChecked(MainWindow& w, const char* action, bool on) {
+  if (QAction* a = actionNamed(w, action); a && a->isChecked() != on) a->trigger();
+}
+
+// Only these models are shown.
+void showOnly(Document& doc, std::initializer_list<ModelId> ids) {
+  for (const Model& m : doc.models()) {
+    const bool on = std::find(ids.begin(), ids.end(), m.id) != ids.end();
+    if (m.visible != on && m.data.kind() != DataKind::Selection) doc.setVisible(m.id, on);
+  }
+}
+
+struct Run {
+  ModelId result = 0;
+  double seconds = 0;
+};
+
+// Picks a stage from the Stages menu for `input`, sets `params` in its panel and clicks Run.
+// `whileRunning` is called once the progress bar moves, if the run is still going.
+Run runFromPanel(MainWindow& w, Studio& studio, const char* stage, ModelId input, const std::map<QString, ParamValue>& params,
+                 const std::function<void()>& whileRunning = {}) {
+  Run out;
+  w.modelsDock()->setCurrentModel(input);
+  QAction* a = w.findChild<QAction*>(QStringLiteral("stage:") + QLatin1String(stage));
+  if (!a) {
+    std::printf("no stage %s\n", stage);
+    return out;
+  }
+  a->trigger();
+  StagePanel* panel = w.stagePanel();
+  for (const auto& [key, value] : params) {
+    if (ParamEditor* e = panel->editor(key)) e->setValue(value);
+    else std::printf("%s has no parameter %s\n", stage, qPrintable(key));
+  }
+  bool finished = false, committed = false;
+  auto c = QObject::connect(&studio.runner(), &StageRunner::jobFinished, [&](StageJob* job, bool ok) {
+    finished = true;
+    committed = ok;
+    out.seconds = job->result().seconds;
+    if (!ok) std::printf("%s failed: %s\n", stage, job->result().error.c_str());
+    const Metrics& m = job->result().output.metrics;
+    std::printf("%s: %.2f s", stage, out.seconds);
+    for (const char* key : {"surface.triangles", "surface.min_angle", "surface.max_angle", "surface.components", "tets.count",
+                            "tets.min_dihedral", "tets.max_dihedral", "hausdorff", "hausdorff_relative", "boundary_hausdorff_relative",
+                            "after.tets.min_dihedral", "after.tets.max_dihedral", "level", "octree.depth"})
+      if (m.find(key)) std::printf(", %s %g", key, m.number(key));
+    std::printf("\n");
+  });
+  panel->runButton()->click();
+  auto* progress = panel->findChild<QProgressBar*>();
+  (void)QTest::qWaitFor([&] { return finished || (progress && progress->value() > 250); }, 60000);
+  if (!finished && whileRunning) whileRunning();
+  waitUntil([&] { return finished; }, 1800000, stage);
+  QObject::disconnect(c);
+  if (committed) out.result = studio.document().models().back().id;
+  settle(w);
+  return out;
+}
+
+void describe(Studio& studio, ModelId id) {
+  const Model* m = studio.document().model(id);
+  if (m) std::printf("  %s: %s\n", qPrintable(m->name), m->data.summary().c_str());
+}
+
+void cutAndLookAtIt(MainWindow& w, int orientation, double depth) {
+  raise(w, "crossSectionDock");
+  w.crossSectionDock()->setOrientation(orientation);
+  w.crossSectionDock()->setDepth(depth);
+  if (auto* b = w.crossSectionDock()->findChild<QPushButton*>(QStringLiteral("lookAtCut"))) b->click();
+  else std::printf("no \"Look at the cut face\" button\n");
+}
+
+void uncut(MainWindow& w) { w.crossSectionDock()->setEnabledCut(false); }
+
+int guide(MainWindow& w, Studio& studio, const QString& work, const QString& example, const QString& map, const QString& pdb) {
+  Document& doc = studio.document();
+  const char* quality = "Colour by &Quality";
+  const char* edges = "Faces &and Edges";
+  const char* faces = "&Faces";
+
+  // (a) The t-tubule from EM contours: remesh, tets, smoothing, quality, cut, export.
+  const ModelId tt = open(studio, w, example);
+  setChecked(w, quality, true);
+  raise(w, "qualityDock");
+  waitUntil([&] { return !w.qualityDock()->bars().empty(); }, 60000, "the angle histogram");
+  settle(w);
+  describe(studio, tt);
+  shot("tt-1-contour-surface.png");
+  setChecked(w, quality, false);
+
+  Run remeshed = runFromPanel(w, studio, "surface.remesh", tt, {}, [&] {
+    if (auto* t = w.stagePanel()->findChild<QToolButton*>(QStringLiteral("advancedToggle"))) t->setChecked(true);
+    QTest::qWait(100);
+    shot("tt-2-remesh-running.png");
+  });
+  if (!remeshed.result) return 1;
+  describe(studio, remeshed.result);
+  setChecked(w, quality, true);
+  raise(w, "qualityDock");
+  waitUntil([&] { return !w.qualityDock()->bars().empty(); }, 60000, "the angle histogram");
+  settle(w);
+  shot("tt-3-remeshed.png");
+  setChecked(w, quality, false);
+
+  Run tets = runFromPanel(w, studio, "tet.generate", remeshed.result, {});
+  if (!tets.result) return 1;
+  describe(studio, tets.result);
+  Run smoothed = runFromPanel(w, studio, "tet.smooth", tets.result, {{QStringLiteral("improve"), true}});
+  if (!smoothed.result) return 1;
+  describe(studio, smoothed.result);
+  showOnly(doc, {smoothed.result});
+  setChecked(w, edges, true);
+  setChecked(w, quality, true);
+  cutAndLookAtIt(w, 0, 0.5);
+  w.viewport()->zoomView(0.45);  // the body of the t-tubule: large cells inside, small ones along the membrane
+  settle(w);
+  shot("tt-4-tets-cut-quality.png");
+  raise(w, "qualityDock");
+  waitUntil([&] { return !w.qualityDock()->bars().empty(); }, 120000, "the dihedral histogram");
+  {
+    const auto bars = w.qualityDock()->bars();
+    int worst = 0;
+    while (worst + 1 < int(bars.size()) && bars[std::size_t(worst)] == 0) ++worst;
+    std::printf("worst dihedral bar: %d (%.0f° to %.0f°), %lld angles\n", worst, worst * w.qualityDock()->binWidth(),
+                (worst + 1) * w.qualityDock()->binWidth(), bars.empty() ? 0LL : (long long)bars[std::size_t(worst)]);
+    w.qualityDock()->clickBar(worst);
+  }
+  w.viewport()->setStandardView(Viewport::StandardView::PlusX);
+  w.viewport()->rotateView(30, 20);
+  settle(w);
+  shot("tt-5-dihedral-histogram.png");
+  w.viewport()->clearHighlight();
+
+  // The other domains: both sides of the membrane, out to a sphere.
+  Run both = runFromPanel(w, studio, "tet.generate", remeshed.result,
+                          {{QStringLiteral("domain"), std::string("both")}, {QStringLiteral("outer"), std::string("sphere")}});
+  if (!both.result) return 1;
+  describe(studio, both.result);
+  showOnly(doc, {both.result});
+  setChecked(w, quality, false);
+  cutAndLookAtIt(w, 0, 0.5);
+  w.viewport()->zoomView(0.6);
+  settle(w);
+  shot("tt-6-domain-both-sphere.png");
+  uncut(w);
+
+  // Save the smoothed tets and export the pipeline that makes them; the script replays it.
+  {
+    bool saved = false;
+    auto c = QObject::connect(&studio, &Studio::saved, [&] { saved = true; });
+    studio.saveModel(smoothed.result, work + QStringLiteral("/tt-gui.vtu"));
+    waitUntil([&] { return saved; }, 60000, "saving the tets");
+    QObject::disconnect(c);
+    PipelineOptions options;
+    options.registry = &studio.registry();
+    const QString steps = work + QStringLiteral("/tt-steps.json");
+    writePipeline(planPipeline(doc, {{smoothed.result, QStringLiteral("tt-replayed.vtu")}}, steps, options), steps);
+    std::printf("wrote %s and %s/tt-gui.vtu\n", qPrintable(steps), qPrintable(work));
+  }
+  setChecked(w, faces, true);
+
+  // (b) A cryo-EM map: iso-surface, remesh, tets. The panel keeps each stage's last values, so
+  // the domain is set back to the inside.
+  showOnly(doc, {});
+  const ModelId mapId = open(studio, w, map);
+  describe(studio, mapId);
+  Run iso = runFromPanel(w, studio, "image.isosurface", mapId, {{QStringLiteral("components"), std::string("largest")}});
+  if (!iso.result) return 1;
+  describe(studio, iso.result);
+  showOnly(doc, {mapId, iso.result});
+  w.viewport()->setStandardView(Viewport::StandardView::Isometric);
+  settle(w);
+  shot("map-1-isosurface.png");
+  Run mapRemeshed = runFromPanel(w, studio, "surface.remesh", iso.result, {{QStringLiteral("resolution"), std::int64_t(64)}});
+  if (!mapRemeshed.result) return 1;
+  describe(studio, mapRemeshed.result);
+  Run mapTets = runFromPanel(w, studio, "tet.generate", mapRemeshed.result, {{QStringLiteral("domain"), std::string("inside")}});
+  if (!mapTets.result) return 1;
+  describe(studio, mapTets.result);
+  showOnly(doc, {mapTets.result});
+  setChecked(w, edges, true);
+  setChecked(w, quality, true);
+  cutAndLookAtIt(w, 1, 0.5);  // the map's membrane is a sheet across Y: cut it along its middle
+  raise(w, "qualityDock");
+  waitUntil([&] { return !w.qualityDock()->bars().empty(); }, 120000, "the dihedral histogram");
+  settle(w);
+  shot("map-2-tets-cut.png");
+  uncut(w);
+  setChecked(w, quality, false);
+  setChecked(w, faces, true);
+
+  // (c) A protein: its solvent excluded surface, remeshed, and the solvent around it in tets.
+  showOnly(doc, {});
+  const ModelId mol = open(studio, w, pdb);
+  describe(studio, mol);
+  w.modelsDock()->setCurrentModel(mol);
+  if (QAction* a = w.findChild<QAction*>(QStringLiteral("stage:molecule.surface"))) a->trigger();
+  w.viewport()->zoomView(0.7);
+  settle(w);
+  shot("pdb-1-atoms.png");
+  Run ses = runFromPanel(w, studio, "molecule.surface", mol, {});
+  if (!ses.result) return 1;
+  describe(studio, ses.result);
+  Run sesRemeshed = runFromPanel(w, studio, "surface.remesh", ses.result, {});
+  if (!sesRemeshed.result) return 1;
+  describe(studio, sesRemeshed.result);
+  Run sesTets = runFromPanel(w, studio, "tet.generate", sesRemeshed.result,
+                             {{QStringLiteral("domain"), std::string("outside")}, {QStringLiteral("outer"), std::string("sphere")}});
+  if (!sesTets.result) return 1;
+  describe(studio, sesTets.result);
+  showOnly(doc, {ses.result, sesTets.result});
+  setChecked(w, edges, true);
+  cutAndLookAtIt(w, 2, 0.5);
+  w.viewport()->zoomView(0.6);
+  settle(w);
+  shot("pdb-2-ses-and-tets.png");
+  uncut(w);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -235,11 +480,20 @@ int main(int argc, char** argv) {
   MainWindow w(studio);
   w.setGeometry(0, 0, 1280, 800);
   w.show();
-  QTest::qWaitForWindowExposed(&w);
+  (void)QTest::qWaitForWindowExposed(&w);
   if (outDir == QLatin1String("--probe")) {
     QStringList files;
     for (int i = 2; i < argc; ++i) files << QString::fromLocal8Bit(argv[i]);
     const int rc = probe(w, studio, files);
+    studio.document().undoStack()->setClean();
+    w.close();
+    return rc;
+  }
+  if (outDir == QLatin1String("--guide")) {
+    if (argc < 7) return 2;
+    outDir = QString::fromLocal8Bit(argv[2]);
+    const int rc = guide(w, studio, QString::fromLocal8Bit(argv[3]), QString::fromLocal8Bit(argv[4]), QString::fromLocal8Bit(argv[5]),
+                         QString::fromLocal8Bit(argv[6]));
     studio.document().undoStack()->setClean();
     w.close();
     return rc;
@@ -257,7 +511,7 @@ int main(int argc, char** argv) {
   // 1. The example surface with its angle histogram.
   const ModelId surface = open(studio, w, QString::fromLocal8Bit(argv[2]));
   raise(w, "qualityDock");
-  QTest::qWaitFor([&] { return !w.qualityDock()->bars().empty(); }, 60000);
+  (void)QTest::qWaitFor([&] { return !w.qualityDock()->bars().empty(); }, 60000);
   settle(w);
   shot("01-surface-and-angle-histogram.png");
 
@@ -283,12 +537,12 @@ int main(int argc, char** argv) {
     bool finished = false;
     auto c = QObject::connect(&studio.runner(), &StageRunner::jobFinished, [&] { finished = true; });
     w.stagePanel()->runButton()->click();
-    QTest::qWaitFor([&] { return finished || w.stagePanel()->findChild<QProgressBar*>()->value() > 150; }, 60000);
+    (void)QTest::qWaitFor([&] { return finished || w.stagePanel()->findChild<QProgressBar*>()->value() > 150; }, 60000);
     shot("03b-stage-running.png");
-    QTest::qWaitFor([&] { return finished; }, 600000);
+    (void)QTest::qWaitFor([&] { return finished; }, 600000);
     QObject::disconnect(c);
     raise(w, "qualityDock");
-    QTest::qWaitFor([&] { return !w.qualityDock()->bars().empty(); }, 60000);
+    (void)QTest::qWaitFor([&] { return !w.qualityDock()->bars().empty(); }, 60000);
     settle(w);
     shot("03c-remeshed-result.png");
     // Back to the input for the next pictures.
@@ -320,7 +574,7 @@ int main(int argc, char** argv) {
       bool finished = false;
       auto c = QObject::connect(&studio.runner(), &StageRunner::jobFinished, [&] { finished = true; });
       w.stagePanel()->runButton()->click();
-      QTest::qWaitFor([&] { return finished; }, 120000);
+      (void)QTest::qWaitFor([&] { return finished; }, 120000);
       QObject::disconnect(c);
       settle(w);
       shot("04b-selected-faces-deleted.png");
@@ -346,7 +600,7 @@ int main(int argc, char** argv) {
     w.viewport()->setQualityColors(true);
     w.findChild<QWidget*>(QStringLiteral("qualityLegend"))->show();
     raise(w, "qualityDock");
-    QTest::qWaitFor([&] { return !w.qualityDock()->bars().empty(); }, 120000);
+    (void)QTest::qWaitFor([&] { return !w.qualityDock()->bars().empty(); }, 120000);
     settle(w);
     shot("06-tet-quality-and-dihedral-histogram.png");
   }
