@@ -480,6 +480,9 @@ void remeshIsotropic(SurfaceMesh& mesh, const IsotropicOptions& options, const S
       if (after >= before) continue;
       const Vec3 a = mesh.position(g.a), b = mesh.position(g.b), c = mesh.position(g.c), d = mesh.position(g.d);
       if (unitTriangleNormal(a, b, c).dot(unitTriangleNormal(b, a, d)) < std::cos(20.0 / kDeg)) continue;
+      // The quad must be convex: in a concave one the new faces would overlap.
+      const Vec3 avg = (unitTriangleNormal(a, b, c) + unitTriangleNormal(b, a, d)).normalized();
+      if (unitTriangleNormal(c, d, b).dot(avg) < 0.5 || unitTriangleNormal(d, c, a).dot(avg) < 0.5) continue;
       const double oldMin = std::min(minAngleOf(a, b, c), minAngleOf(b, a, d));
       const double newMin = std::min(minAngleOf(c, d, b), minAngleOf(d, c, a));
       if (newMin < std::min(oldMin, 30.0)) continue;
