@@ -119,6 +119,29 @@ TEST(Repair, InsideOutPartsTurnOutward) {
   EXPECT_NEAR(q.volume, 1.0, 1e-12);
 }
 
+TEST(Repair, WithoutOrientPartsAreOnlyMadeConsistent) {
+  // An inside-out cube with one face against its neighbours, and an outward tetrahedron apart
+  // from it: orient=false turns the one face to agree and leaves both parts facing as they did.
+  TriangleArrays a = test::cubeSurface();
+  for (Triangle& t : a.triangles) std::swap(t[1], t[2]);
+  std::swap(a.triangles[4][1], a.triangles[4][2]);
+  const std::int32_t o = std::int32_t(a.points.size());
+  a.points.insert(a.points.end(), {{3, 0, 0}, {4, 0, 0}, {3, 1, 0}, {3, 0, 1}});
+  a.triangles.insert(a.triangles.end(), {{o, o + 2, o + 1}, {o, o + 1, o + 3}, {o + 1, o + 2, o + 3}, {o, o + 3, o + 2}});
+  RepairOptions keep;
+  keep.orientOutward = false;
+  const RepairResult r = repair(a, keep);
+  EXPECT_EQ(r.report.facesReversed, 1u);
+  const SurfaceQuality q = test::expectValid(r.mesh, true);
+  EXPECT_EQ(q.components, 2u);
+  EXPECT_NEAR(q.volume, -1.0 + 1.0 / 6.0, 1e-12);
+  EXPECT_FALSE(logMentions(r.report, "outward"));
+  // Outward (the default): the cube turns, eleven faces.
+  const RepairResult out = repair(a);
+  EXPECT_EQ(out.report.facesReversed, 11u);
+  EXPECT_NEAR(test::expectValid(out.mesh, true).volume, 1.0 + 1.0 / 6.0, 1e-12);
+}
+
 TEST(Repair, AxonWithNearDuplicateVerticesCloses) {
   BIMESH_SHARED_SURFACE(input, "surface-bio/mesh_tools_meshheal_a001.mesh");
   RepairOptions o;

@@ -292,8 +292,11 @@ RepairResult repairSurface(const SurfaceMesh& input, const RepairOptions& option
   progress.throwIfCancelled();
 
   // Orient across manifold edges first: pairing faces around crowded edges reads orientation.
+  // Each part faces outward (by its signed volume), or without orientOutward the way most of its
+  // faces did in the input.
+  const bool byVolume = options.orientOutward;
   progress.report(0.15, "non-manifold edges");
-  faces.noteFlips(soup::orientParts(arrays, soup::manifoldJoins(arrays.triangles, soup::edgeTable(arrays.triangles)), true));
+  faces.noteFlips(soup::orientParts(arrays, soup::manifoldJoins(arrays.triangles, soup::edgeTable(arrays.triangles)), byVolume));
   rep.nonManifoldEdges = crowdedEdges(arrays.triangles);
   soup::Joins joins;
   if (options.nonManifold == RepairOptions::NonManifold::Remove) {
@@ -314,7 +317,7 @@ RepairResult repairSurface(const SurfaceMesh& input, const RepairOptions& option
     rep.nonManifoldFacesRemoved += removeSmallestAtCrowdedEdges(faces);
     rep.vertexCopies += soup::splitFans(arrays, soup::manifoldJoins(arrays.triangles, soup::edgeTable(arrays.triangles)));
   }
-  faces.noteFlips(soup::orientParts(arrays, soup::manifoldJoins(arrays.triangles, soup::edgeTable(arrays.triangles)), true));
+  faces.noteFlips(soup::orientParts(arrays, soup::manifoldJoins(arrays.triangles, soup::edgeTable(arrays.triangles)), byVolume));
   progress.throwIfCancelled();
 
   progress.report(0.3, "degenerate faces");
