@@ -142,6 +142,31 @@ TEST(Measure, CubeWithAMissingFaceAndATetrahedron) {
   EXPECT_EQ(std::get<std::vector<double>>(*m.find("bounds.max")), (std::vector<double>{3.1, 1, 1}));
 }
 
+TEST(Measure, ALoopThroughAPinchVertexCountsItsEdges) {
+  // Two triangles of a fan meeting only at its centre: one border loop of six edges that passes
+  // the centre twice (five vertices).
+  TriangleArrays a;
+  a.points = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {-1, 0, 0}, {-1, -1, 0}};
+  a.triangles = {{0, 1, 2}, {0, 3, 4}};
+  Metrics m;
+  measureSurface(buildSurfaceMesh(a), m);
+  EXPECT_EQ(m.number("border.loops"), 1);
+  EXPECT_EQ(m.number("border.edges"), 6);
+  EXPECT_EQ(m.number("border.largest_loop_edges"), 6);
+  EXPECT_EQ(m.number("surface.vertices"), 5) << "the centre is one vertex of the file";
+  // And beside it a square hole of four edges: the largest is still the pinched one.
+  TriangleArrays b = test::cubeSurface();
+  b.triangles.erase(b.triangles.begin(), b.triangles.begin() + 2);
+  const std::int32_t o = std::int32_t(b.points.size());
+  for (const Vec3& p : a.points) b.points.push_back(p + Vec3(5, 0, 0));
+  for (const Triangle& t : a.triangles) b.triangles.push_back({t[0] + o, t[1] + o, t[2] + o});
+  Metrics both;
+  measureSurface(buildSurfaceMesh(b), both);
+  EXPECT_EQ(both.number("border.loops"), 2);
+  EXPECT_EQ(both.number("border.edges"), 10);
+  EXPECT_EQ(both.number("border.largest_loop_edges"), 6);
+}
+
 TEST(Measure, TorusGenusAndVolume) {
   Metrics m;
   measureSurface(buildSurfaceMesh(test::torus(3, 1, 64, 32)), m);

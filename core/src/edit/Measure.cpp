@@ -24,11 +24,12 @@ void measureSurface(const SurfaceMesh& mesh, Metrics& metrics, std::size_t listP
   metrics.set("bounds.size", vec(box.size()));
   metrics.set("bounds.diagonal", box.diagonal());
 
-  // Border loops: edges of one face, joined where they share a vertex.
+  // Border loops: edges of one face, joined where they share a vertex. A loop's size is its
+  // edges: one that passes a pinch vertex twice has one vertex fewer than edges there.
   const soup::EdgeTable edges = soup::edgeTable(a.triangles);
   util::UnionFind loops(a.points.size());
   std::vector<char> onBorder(a.points.size(), 0);
-  std::size_t borderEdges = 0;
+  std::vector<std::pair<std::int32_t, std::int32_t>> border;
   double borderLength = 0;
   for (std::size_t e = 0; e < edges.edgeCount(); ++e) {
     if (edges.uses(e) != 1) continue;
@@ -36,17 +37,17 @@ void measureSurface(const SurfaceMesh& mesh, Metrics& metrics, std::size_t listP
     const std::int32_t p = soup::from(a.triangles, s), q = soup::to(a.triangles, s);
     loops.unite(std::uint32_t(p), std::uint32_t(q));
     onBorder[p] = onBorder[q] = 1;
-    ++borderEdges;
+    border.emplace_back(p, q);
     borderLength += (a.points[p] - a.points[q]).norm();
   }
-  std::vector<std::size_t> loopVertices(a.points.size(), 0);
-  for (std::size_t v = 0; v < a.points.size(); ++v)
-    if (onBorder[v]) ++loopVertices[loops.find(std::uint32_t(v))];
+  const std::size_t borderEdges = border.size();
+  std::vector<std::size_t> loopEdges(a.points.size(), 0);
+  for (const auto& [p, q] : border) ++loopEdges[loops.find(std::uint32_t(p))];
   std::size_t loopCount = 0, largest = 0;
   for (std::size_t v = 0; v < a.points.size(); ++v)
     if (onBorder[v] && loops.find(std::uint32_t(v)) == v) {
       ++loopCount;
-      largest = std::max(largest, loopVertices[v]);
+      largest = std::max(largest, loopEdges[v]);
     }
   metrics.set("border.loops", loopCount);
   metrics.set("border.edges", borderEdges);
