@@ -36,6 +36,8 @@ add_executable(bimesh_core_tests
   remesh/MarchingCubesTest.cpp remesh/SignedDistanceTest.cpp remesh/RemeshTest.cpp
   tet/TetGenerateTest.cpp tet/TetSmoothTest.cpp)
 target_link_libraries(bimesh_core_tests PRIVATE bimesh_test_support GTest::gtest_main bimesh_warnings)
+target_compile_definitions(bimesh_core_tests PRIVATE
+  BIMESH_EXAMPLE_SURFACE="${PROJECT_SOURCE_DIR}/resources/examples/single-TT.off")
 
 add_executable(bimesh_host_tests plugins/PluginHostTest.cpp cli/CliTest.cpp)
 target_link_libraries(bimesh_host_tests PRIVATE bimesh_test_support bimesh::pluginhost GTest::gtest bimesh_warnings)

@@ -2724,5 +2724,13 @@
         <source>Refuse a move that lowers the smallest dihedral around the vertex or raises the largest</source>
         <translation>Eine Verschiebung ablehnen, die den kleinsten Diederwinkel um den Knoten verkleinert oder den größten vergrößert</translation>
     </message>
+    <message>
+        <source>Smallest dihedral for the bulk</source>
+        <translation>Kleinster Diederwinkel für die Masse</translation>
+    </message>
+    <message>
+        <source>With improvement, once the targets are met, tets are still raised towards this smallest dihedral (the 1st percentile reaches 30°), never at the targets&apos; cost; 0: only the targets (about half the time)</source>
+        <translation>Mit Verbesserung werden Tetraeder, sobald die Ziele erreicht sind, weiter auf diesen kleinsten Diederwinkel angehoben (das 1. Perzentil erreicht 30°), nie auf Kosten der Ziele; 0: nur die Ziele (etwa die halbe Zeit)</translation>
+    </message>
 </context>
 </TS>

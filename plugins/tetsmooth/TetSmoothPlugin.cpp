@@ -47,6 +47,14 @@ public:
                         179.0)
             .withUnit("°")
             .asAdvanced(),
+        ParamSpec::real("bulk_min_angle", QT_TRANSLATE_NOOP("tet.smooth", "Smallest dihedral for the bulk"), 31.0, 0.0,
+                        60.0)
+            .withUnit("°")
+            .withHelp(QT_TRANSLATE_NOOP("tet.smooth",
+                                        "With improvement, once the targets are met, tets are still raised towards "
+                                        "this smallest dihedral (the 1st percentile reaches 30°), never at the "
+                                        "targets' cost; 0: only the targets (about half the time)"))
+            .asAdvanced(),
         ParamSpec::real("feature_angle", QT_TRANSLATE_NOOP("tet.smooth", "Crease angle"), 40.0, 1.0, 180.0)
             .withUnit("°")
             .withHelp(QT_TRANSLATE_NOOP(
@@ -70,6 +78,7 @@ public:
     o.improve = params.getBool("improve");
     o.targetMinAngle = params.getReal("target_min_angle");
     o.targetMaxAngle = params.getReal("target_max_angle");
+    o.bulkMinAngle = params.getReal("bulk_min_angle");
     o.featureAngle = params.getReal("feature_angle");
     o.keepWorstAngles = params.getBool("keep_worst");
     TetSmoothResult r = smoothTets(*mesh, o, progress);

@@ -6,6 +6,7 @@
 
 #include <bimesh/io/MeshIO.h>
 #include <bimesh/quality/Quality.h>
+#include <bimesh/remesh/Remesh.h>
 #include <bimesh/tet/TetGenerate.h>
 #include <bimesh/tet/TetSmooth.h>
 
@@ -95,6 +96,7 @@ TEST(TetSmooth, ImprovementReachesTheTargetsOnAGeneratedMesh) {
   const TetQuality q = analyzeTets(r.mesh);
   EXPECT_GE(q.minDihedral, 25.0);
   EXPECT_LE(q.maxDihedral, 130.0);
+  EXPECT_GE(q.p01MinDihedral, 30.0);
   EXPECT_EQ(q.inverted, 0u);
   EXPECT_EQ(q.facesSharedByMoreThanTwo, 0u);
   EXPECT_LE(std::abs(volume(r.mesh) / volume(m) - 1.0), 1e-3);
@@ -128,12 +130,45 @@ TEST(TetSmooth, TakesAndImprovesATetGenMesh) {
   const TetSmoothResult r = smooth(m, o);
   const TetQuality after = analyzeTets(r.mesh);
   EXPECT_EQ(after.inverted, 0u);
-  EXPECT_GT(after.minDihedral, before.minDihedral + 5.0);
-  EXPECT_LT(after.maxDihedral, before.maxDihedral);
-  EXPECT_GT(after.p01MinDihedral, before.p01MinDihedral);
+  EXPECT_GE(after.minDihedral, 25.0);
+  EXPECT_LE(after.maxDihedral, 130.0);
+  EXPECT_GE(after.p01MinDihedral, 30.0);
   EXPECT_LE(std::abs(volume(r.mesh) / volume(m) - 1.0), 1e-3);
   std::cout << "TetGen -pq1.2 ball: [" << before.minDihedral << "°, " << before.maxDihedral << "°] -> [" << after.minDihedral
             << "°, " << after.maxDihedral << "°]\n";
+}
+
+TEST(TetSmooth, TheTTubuleExampleImprovesWithOdtAloneAndMeetsTheTargetsWithImprovement) {
+  // The bundled contour-tiled t-tubule through the pipeline at a coarse resolution (about 100k
+  // tets): ODT alone must raise the worst tet, whose inner vertices' ODT places do not.
+  ProgressSink sink;
+  const ReadResult read = readFile(BIMESH_EXAMPLE_SURFACE);
+  const auto input = read.data.get<SurfaceMesh>();
+  ASSERT_TRUE(input);
+  RemeshOptions ro;
+  ro.resolution = 64;
+  const SurfaceMesh surface = remeshSurface(*input, ro, Progress(sink)).mesh;
+  TetGenerateOptions to;
+  to.measure = false;
+  const TetMesh m = generateTets(surface, to, Progress(sink)).mesh;
+  const TetQuality before = analyzeTets(m);
+  const TetQuality odt = analyzeTets(smooth(m, {}).mesh);
+  EXPECT_GT(odt.minDihedral, before.minDihedral + 5.0);
+  EXPECT_LT(odt.maxDihedral, before.maxDihedral);
+  EXPECT_GT(odt.p01MinDihedral, before.p01MinDihedral);
+  TetSmoothOptions o;
+  o.improve = true;
+  const TetSmoothResult r = smooth(m, o);
+  const TetQuality q = analyzeTets(r.mesh);
+  EXPECT_GE(q.minDihedral, 25.0);
+  EXPECT_LE(q.maxDihedral, 130.0);
+  EXPECT_GE(q.p01MinDihedral, 30.0);
+  EXPECT_EQ(q.inverted, 0u);
+  EXPECT_LE(std::abs(volume(r.mesh) / volume(m) - 1.0), 1e-3);
+  EXPECT_LE(r.metrics.number("boundary_hausdorff_relative"), 0.002);
+  std::cout << "t-tubule example: [" << before.minDihedral << "°, " << before.maxDihedral << "°] -> ODT [" << odt.minDihedral
+            << "°, " << odt.maxDihedral << "°] -> improved [" << q.minDihedral << "°, " << q.maxDihedral << "°], 1st percentile "
+            << q.p01MinDihedral << "°\n";
 }
 
 TEST(TetSmooth, RefusesBrokenMeshes) {

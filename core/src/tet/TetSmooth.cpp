@@ -620,14 +620,22 @@ std::vector<std::vector<std::int32_t>> colourClasses(const WorkMesh& w, const Bo
 
 // ---- Improvement ----------------------------------------------------------------------------
 
+// A tet's score: below 1 by how far it misses the targets; for a tet that meets them and a bulk
+// aim is set, 1 plus how close its smallest angle is to the aim (up to 2). The worst score of a
+// configuration rules, so a tet is never pushed back below the targets to raise another's bulk.
 struct Scorer {
   double minTarget, maxTarget;
+  double bulkMin = 0;
   double operator()(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) const {
     if (!(signedVolume(a, b, c, d) > 0)) return -1;
     const auto ang = dihedralAngles(a, b, c, d);
     const double lo = *std::min_element(ang.begin(), ang.end()), hi = *std::max_element(ang.begin(), ang.end());
-    return std::min(lo / minTarget, (180.0 - hi) / (180.0 - maxTarget));
+    const double targets = std::min(lo / minTarget, (180.0 - hi) / (180.0 - maxTarget));
+    if (targets < 1.0 || bulkMin <= 0) return targets;
+    return 1.0 + std::min(lo / bulkMin, 1.0);
   }
+  // The score of a tet with nothing left to improve.
+  double goal() const { return bulkMin > 0 ? 2.0 : 1.0; }
   double tet(const WorkMesh& w, const Tet& t) const {
     return (*this)(w.points[t[0]], w.points[t[1]], w.points[t[2]], w.points[t[3]]);
   }
@@ -644,7 +652,7 @@ public:
     if (!w_.alive[t]) return false;
     const Tet k = w_.tets[t];
     const double worst = score_.tet(w_, k);
-    if (worst >= 1.0) return false;
+    if (worst >= score_.goal()) return false;
     // Topological changes first: edge removal (including 3-2 flips), then 2-3 flips.
     for (const auto& e : std::array<std::array<int, 2>, 6>{{{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}}})
       if (removeEdge(k[e[0]], k[e[1]])) return true;
@@ -656,6 +664,9 @@ public:
     for (auto v : k) moved |= optimiseVertex(v);
     return moved;
   }
+
+  // A max-min move of v alone (no topological change); true if it moved.
+  bool moveVertex(std::int32_t v) { return optimiseVertex(v); }
 
 private:
   bool interiorEdge(std::int32_t a, std::int32_t b) const { return !b_.edgeSet.count(edgeKey(a, b)); }
@@ -941,6 +952,70 @@ private:
   const Scorer& score_;
 };
 
+// ODT optimises the mesh as a whole: the very worst tets can stay as they were, as the ODT
+// places of their vertices need not raise them. Max-min moves of the vertices of the worst tets
+// (a thousandth of them, at least 16) end the smoothing; each raises the worst of its star.
+std::size_t raiseWorstTets(WorkMesh& work, Boundary& boundary, const Smoother& smoother, const TetSmoothOptions& o,
+                           const Progress& progress) {
+  const Scorer score{o.targetMinAngle, o.targetMaxAngle};
+  Improver mover(work, boundary, smoother, score);
+  std::vector<std::pair<double, std::int32_t>> scores(work.tets.size());
+  for (int round = 0; round < 4; ++round) {
+    progress.throwIfCancelled();
+    tbb::parallel_for(std::size_t(0), work.tets.size(), [&](std::size_t t) {
+      scores[t] = {work.alive[t] ? score.tet(work, work.tets[t]) : 1e300, std::int32_t(t)};
+    });
+    const std::size_t count = std::min(scores.size(), std::max<std::size_t>(16, scores.size() / 1000));
+    std::partial_sort(scores.begin(), scores.begin() + std::ptrdiff_t(count), scores.end());
+    std::vector<std::int32_t> vertices;
+    for (std::size_t i = 0; i < count && scores[i].first < 1.0; ++i)
+      for (std::int32_t v : work.tets[scores[i].second]) vertices.push_back(v);
+    std::sort(vertices.begin(), vertices.end());
+    vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
+    std::size_t moved = 0;
+    for (std::int32_t v : vertices) {
+      const bool inner = boundary.kind[v] == VertexKind::Inner;
+      if (inner ? !o.moveInner : !o.moveBoundary) continue;
+      moved += mover.moveVertex(v);
+    }
+    if (moved == 0) break;
+  }
+  return mover.moves;
+}
+
+// Passes over the tets below the scorer's goal, each worked on in turn, until a pass changes
+// nothing; with a smoother, ODT settles the vertices of what changed after each pass.
+int improveTets(WorkMesh& work, Improver& improver, const Scorer& score, Smoother* smoother, int passes,
+                const Progress& progress, double from, double to) {
+  int pass = 0;
+  for (; pass < passes; ++pass) {
+    progress.throwIfCancelled();
+    progress.report(from + (to - from) * pass / passes, "improving the worst tets");
+    std::vector<char> bad(work.tets.size(), 0);
+    tbb::parallel_for(std::size_t(0), work.tets.size(), [&](std::size_t t) {
+      bad[t] = work.alive[t] && score.tet(work, work.tets[t]) < score.goal();
+    });
+    std::size_t changed = 0;
+    std::vector<std::int32_t> touched;
+    for (std::size_t t = 0; t < bad.size(); ++t) {
+      if ((t & 4095) == 0) progress.throwIfCancelled();  // a pass over a big mesh takes seconds
+      if (!bad[t] || !work.alive[t]) continue;
+      const Tet before = work.tets[t];
+      if (improver.work(std::int32_t(t))) {
+        ++changed;
+        touched.insert(touched.end(), before.begin(), before.end());
+      }
+    }
+    if (changed == 0) return pass;
+    if (!smoother) continue;
+    // ODT settles the regions that changed (it never makes the worst angles worse).
+    std::sort(touched.begin(), touched.end());
+    touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
+    for (std::int32_t v : touched) smoother->relax(v);
+  }
+  return pass;
+}
+
 void addQuality(Metrics& m, const std::string& prefix, const TetMesh& mesh) {
   Metrics q;
   addTetMetrics(q, analyzeTets(mesh), true);
@@ -1024,40 +1099,25 @@ TetSmoothResult smoothTets(const TetMesh& input, const TetSmoothOptions& o, cons
   result.metrics.set("odt.relocations_tried", relocations);
   result.metrics.set("odt.moves", moved);
   result.metrics.set("odt.relocations_per_second", double(relocations) / std::max(1e-9, sweepSeconds));
+  if (o.iterations > 0) result.metrics.set("odt.worst_vertex_moves", raiseWorstTets(work, boundary, smoother, o, progress));
 
   if (o.improve) {
     // Aim a little beyond the targets, so that the last improvements clear them with a margin.
-    const Scorer score{o.targetMinAngle * 1.06, 180.0 - (180.0 - o.targetMaxAngle) * 1.06};
-    Improver improver(work, boundary, smoother, score);
-    for (int pass = 0; pass < o.improvePasses; ++pass) {
-      progress.throwIfCancelled();
-      progress.report(0.8 + 0.15 * pass / o.improvePasses, "improving the worst tets");
-      // The tets below the targets (scored in parallel), worked on one by one.
-      std::vector<char> bad(work.tets.size(), 0);
-      tbb::parallel_for(std::size_t(0), work.tets.size(), [&](std::size_t t) {
-        bad[t] = work.alive[t] && score.tet(work, work.tets[t]) < 1.0;
-      });
-      std::size_t changed = 0;
-      std::vector<std::int32_t> touched;
-      for (std::size_t t = 0; t < bad.size(); ++t) {
-        if ((t & 4095) == 0) progress.throwIfCancelled();  // a pass over a big mesh takes seconds
-        if (!bad[t] || !work.alive[t]) continue;
-        const Tet before = work.tets[t];
-        if (improver.work(std::int32_t(t))) {
-          ++changed;
-          touched.insert(touched.end(), before.begin(), before.end());
-        }
-      }
-      if (changed == 0) break;
-      // ODT settles the regions that changed (it never makes the worst angles worse).
-      std::sort(touched.begin(), touched.end());
-      touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
-      for (std::int32_t v : touched) smoother.relax(v);
-    }
-    result.metrics.set("improve.flips23", improver.flips);
-    result.metrics.set("improve.edge_removals", improver.removals);
-    result.metrics.set("improve.vertex_moves", improver.moves);
-    result.metrics.set("improve.boundary_flips", improver.boundaryFlips);
+    const Scorer targets{o.targetMinAngle * 1.06, 180.0 - (180.0 - o.targetMaxAngle) * 1.06};
+    Improver first(work, boundary, smoother, targets);
+    result.metrics.set("improve.passes", improveTets(work, first, targets, &smoother, o.improvePasses, progress, 0.8, 0.9));
+    // Then the bulk, with the targets met kept: no ODT in between (it would give the bulk's
+    // gains back, as it only guards the worst angles).
+    Scorer bulk = targets;
+    bulk.bulkMin = o.bulkMinAngle;
+    Improver second(work, boundary, smoother, bulk);
+    if (o.bulkMinAngle > 0)
+      result.metrics.set("improve.bulk_passes", improveTets(work, second, bulk, nullptr, o.improvePasses, progress, 0.9, 0.95));
+    result.metrics.set("improve.flips23", first.flips + second.flips);
+    result.metrics.set("improve.edge_removals", first.removals + second.removals);
+    result.metrics.set("improve.vertex_moves", first.moves + second.moves);
+    result.metrics.set("improve.boundary_flips", first.boundaryFlips + second.boundaryFlips);
+    result.metrics.set("improve.bulk_changes", second.flips + second.removals + second.moves + second.boundaryFlips);
   }
   result.mesh = work.toMesh(start, boundary);
   addQuality(result.metrics, "after", result.mesh);

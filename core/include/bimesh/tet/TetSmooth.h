@@ -30,6 +30,10 @@ struct TetSmoothOptions {
   bool improve = false;         // flips, edge removal and max-min optimisation after the sweeps
   double targetMinAngle = 25.0; // the improvement works on tets below this (or above targetMaxAngle)
   double targetMaxAngle = 130.0;
+  // Once a tet meets the targets, the improvement still raises its smallest dihedral towards
+  // this (never trading the targets for it): the bulk, not only the worst, gets better (the
+  // 1st percentile reaches 30°). 0: only the targets.
+  double bulkMinAngle = 31.0;
   int improvePasses = 20;
 };
 
