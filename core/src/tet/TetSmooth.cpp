@@ -451,17 +451,18 @@ public:
   // The smallest angle of the boundary triangles around v with v at x: a boundary vertex may not
   // spoil them, as a tet on a bad boundary triangle cannot be a good tet.
   double fanMinAngle(std::int32_t v, const Vec3& x) const {
-    double worst = 180.0;
+    double largestCos = -1.0;  // of the smallest angle: one acos at the end, not one per corner
     for (std::int32_t f : b_.fan[v]) {
       const TetFace& t = b_.faces[f];
       Vec3 p[3];
       for (int k = 0; k < 3; ++k) p[k] = t[k] == v ? x : w_.points[t[k]];
       for (int k = 0; k < 3; ++k) {
         const Vec3 u = p[(k + 1) % 3] - p[k], w = p[(k + 2) % 3] - p[k];
-        worst = std::min(worst, std::atan2(u.cross(w).norm(), u.dot(w)) * kDeg);
+        const double norms = std::sqrt(u.squaredNorm() * w.squaredNorm());
+        largestCos = std::max(largestCos, norms > 0 ? u.dot(w) / norms : 1.0);
       }
     }
-    return worst;
+    return std::acos(std::clamp(largestCos, -1.0, 1.0)) * kDeg;
   }
 
   // A boundary move keeps the fan's smallest angle above the floor (or at least not lower), and
