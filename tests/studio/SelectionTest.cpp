@@ -1,5 +1,5 @@
 // Face selections: combining picks, growing, shrinking, inverting, and the quality report's
-// element lookup that the histogram uses to highlight elements.
+// element lookup that the histogram uses to highlight elements, and its word on the boundary.
 #include "StudioTestSupport.h"
 
 #include "quality/QualityReport.h"
@@ -49,6 +49,28 @@ private slots:
     QVERIFY(std::abs(tq->min - 45.0) < 1e-9);
     QVERIFY(std::abs(tq->max - 90.0) < 1e-9);
     QVERIFY(!tq->facts.empty());
+  }
+
+  void qualityReportSaysWhetherTheBoundaryIsWatertight() {
+    auto boundaryOf = [](const TetMesh& mesh) {
+      ProgressSink sink;
+      auto report = computeQuality(Data(std::make_shared<const TetMesh>(mesh)), Progress(sink));
+      for (const auto& [label, value] : report->facts)
+        if (label == QLatin1String("Boundary")) return value;
+      return QString();
+    };
+    const TetMesh cube = bimesh::test::cubeTets(2);
+    QCOMPARE(boundaryOf(cube), QStringLiteral("closed, manifold, 1 part(s)"));
+    // Two of its eight cells, diagonally across: they touch along one edge only.
+    TetMesh pinched = cube;
+    pinched.tets.clear();
+    for (const Tet& t : cube.tets) {
+      Vec3 c = Vec3::Zero();
+      for (std::int32_t v : t) c += cube.points[std::size_t(v)] / 4;
+      if (c.z() < 1 && ((c.x() < 1 && c.y() < 1) || (c.x() > 1 && c.y() > 1))) pinched.tets.push_back(t);
+    }
+    QCOMPARE(pinched.tets.size(), std::size_t(12));
+    QCOMPARE(boundaryOf(pinched), QStringLiteral("NOT watertight: 1 non-manifold edge(s), 1 part(s)"));
   }
 };
 

@@ -3,6 +3,7 @@
 #include <bimesh/mesh/MeshConvert.h>
 
 #include <QCoreApplication>
+#include <QStringList>
 
 #include <cmath>
 #include <limits>
@@ -11,10 +12,27 @@ namespace bimesh::studio {
 
 namespace {
 
-QString tr(const char* text) { return QCoreApplication::translate("bimesh::studio::QualityReport", text); }
+// The context lupdate files these texts under (the enclosing namespace: there is no class here).
+QString tr(const char* text, const char* comment = nullptr, int n = -1) {
+  return QCoreApplication::translate("bimesh::studio", text, comment, n);
+}
 QString deg(double v) { return QString::number(v, 'f', 2) + QChar(0x00B0); }
 QString count(std::size_t n) { return QString::number(qulonglong(n)); }
 QString num(double v) { return QString::number(v, 'g', 6); }
+
+// Whether a tet mesh's boundary is watertight: a solver needs it closed and manifold, and a
+// pinched edge (two parts of the boundary meeting along one edge) is easy to miss in the view.
+QString boundaryShape(const TetMesh& tets) {
+  const TriangleArrays boundary = tetBoundaryArrays(tets);
+  const SurfaceQuality q = analyzeSurface(boundary.points, boundary.triangles);
+  if (q.closed && q.manifold) return tr("closed, manifold, %n part(s)", nullptr, int(q.components));
+  QStringList problems;
+  if (q.boundaryEdges > 0) problems << tr("%n border edge(s)", nullptr, int(q.boundaryEdges));
+  if (q.nonManifoldEdges > 0) problems << tr("%n non-manifold edge(s)", nullptr, int(q.nonManifoldEdges));
+  if (q.nonManifoldVertices > 0) problems << tr("%n non-manifold vertex(es)", nullptr, int(q.nonManifoldVertices));
+  problems << tr("%n part(s)", nullptr, int(q.components));
+  return tr("NOT watertight: %1").arg(problems.join(QStringLiteral(", ")));
+}
 
 void finish(QualityReport& r) {
   r.histogram = Histogram::make(0.0, 180.0, 180);
@@ -93,6 +111,8 @@ std::shared_ptr<const QualityReport> computeQuality(const Data& data, const Prog
     finish(*r);
     progress.report(0.6, "measuring the tetrahedra");
     const TetQuality q = analyzeTets(*tets);
+    progress.report(0.8, "measuring the boundary");
+    const QString boundary = boundaryShape(*tets);
     QString regions;
     for (const auto& [id, cnt] : q.regions) regions += (regions.isEmpty() ? QString() : QStringLiteral(", ")) + QStringLiteral("%1: %2").arg(id).arg(cnt);
     r->facts = {{tr("Tetrahedra"), count(q.tets)},
@@ -105,6 +125,7 @@ std::shared_ptr<const QualityReport> computeQuality(const Data& data, const Prog
                 {tr("Inverted / degenerate"), count(q.inverted) + " / " + count(q.degenerate)},
                 {tr("Volume"), num(q.volume)},
                 {tr("Boundary faces"), count(q.boundaryFaces)},
+                {tr("Boundary"), boundary},
                 {tr("Regions (id: tets)"), regions.isEmpty() ? tr("—") : regions}};
     return r;
   }
