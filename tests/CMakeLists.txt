@@ -56,7 +56,7 @@ add_dependencies(bimesh_image_molecule_tests bimesh_cli bimesh_plugin_image bime
 # Surface editing and repair: the core tools on constructed and real defective meshes, and their
 # stages on the command line.
 add_executable(bimesh_edit_tests edit/FillHolesTest.cpp edit/RepairTest.cpp edit/OrientTest.cpp edit/DeleteMeasureTest.cpp
-  edit/EditCliTest.cpp edit/SmoothResampleTest.cpp)
+  edit/EditCliTest.cpp edit/SmoothResampleTest.cpp edit/LocalResampleTest.cpp)
 target_link_libraries(bimesh_edit_tests PRIVATE bimesh_test_support GTest::gtest_main nlohmann_json::nlohmann_json
   bimesh_warnings)
 target_compile_definitions(bimesh_edit_tests PRIVATE ${_defs})

@@ -3,10 +3,12 @@
 #include "ProgressBar.h"
 
 #include <bimesh/core/Error.h>
+#include <bimesh/edit/FaceList.h>
 #include <bimesh/io/MeshIO.h>
 #include <bimesh/stage/Json.h>
 #include <bimesh/stage/Runner.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -256,6 +258,14 @@ int CliHost::run(const RunRequest& req) {
       if (role.empty()) {
         if (next >= info.inputs.size()) throw ParamError("more -i files than stage " + info.id + " has inputs");
         role = info.inputs[next++].role;
+      }
+      const auto port = std::find_if(info.inputs.begin(), info.inputs.end(), [&](const PortSpec& p) { return p.role == role; });
+      if (port != info.inputs.end() && port->kinds == kinds(DataKind::Selection)) {
+        // A face selection: a list of face ids (numbers and ranges, or JSON), whatever the extension.
+        auto selection = std::make_shared<FaceSelection>();
+        selection->faces = readFaceList(path);
+        inputs.add(role, Data(std::shared_ptr<const FaceSelection>(std::move(selection))), path);
+        continue;
       }
       ReadResult r = readFile(path);
       for (const std::string& w : r.warnings) std::cerr << "warning: " << path << ": " << w << "\n";

@@ -51,7 +51,9 @@ int main(int argc, char** argv) {
   std::vector<std::string> runWrite;
   auto* runCmd = app.add_subcommand("run", "Run one stage on files");
   runCmd->add_option("stage", run.stage, "Stage id, e.g. surface.remesh")->required();
-  runCmd->add_option("-i,--input", run.inputs, "Input file (in the order of the stage's inputs, or role=path)");
+  runCmd->add_option("-i,--input", run.inputs,
+                     "Input file (in the order of the stage's inputs, or role=path); a face selection input takes a "
+                     "list of face ids");
   runCmd->add_option("-o,--output", run.outputs, "Output file (in the order of the stage's outputs, or role=path)");
   runCmd->add_option("-p,--param", run.params, "Parameter as key=value (lengths may be N% of the diagonal)");
   runCmd->add_option("--report", run.reportPath, "Write a JSON report: stage, parameters, metrics, timings");

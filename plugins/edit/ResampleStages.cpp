@@ -28,10 +28,12 @@ public:
     info_.help = QT_TRANSLATE_NOOP(
         "bimesh.edit",
         "Makes the triangles smaller: isotropic remeshing to a target edge length (split, collapse, flip, "
-        "tangential relaxation, projection onto the input; then angle repair), or Loop subdivision of the "
-        "whole surface. Works on the whole surface (a face selection is not supported yet).");
+        "tangential relaxation, projection onto the input; then angle repair), or Loop subdivision. On the "
+        "whole surface or on a face selection: then only the selected faces change, their border stays so they "
+        "fit the faces around, and the triangles grade from the border's size into the new one.");
     info_.inputs = {{"surface", kinds(DataKind::Surface), QT_TRANSLATE_NOOP("bimesh.edit", "Surface"),
-                     QT_TRANSLATE_NOOP("bimesh.edit", "The surface to refine"), false}};
+                     QT_TRANSLATE_NOOP("bimesh.edit", "The surface to refine"), false},
+                    selectionPort(QT_TRANSLATE_NOOP("bimesh.edit", "The region to refine; none: the whole surface"))};
     info_.outputs = {{"surface", kinds(DataKind::Surface), QT_TRANSLATE_NOOP("bimesh.edit", "Surface"), "", false}};
     info_.params = {
         ParamSpec::choice("method", QT_TRANSLATE_NOOP("bimesh.edit", "Method"), "isotropic",
@@ -48,7 +50,8 @@ public:
         ParamSpec::real("min_angle", QT_TRANSLATE_NOOP("bimesh.edit", "Smallest angle wanted"), 30.0, 0.0, 35.0)
             .withUnit("°")
             .withHelp(QT_TRANSLATE_NOOP("bimesh.edit",
-                                        "Isotropic: the angle repair after remeshing aims at this; 0: no repair")),
+                                        "Isotropic, and Loop on a selection: the angle repair after remeshing "
+                                        "aims at this; 0: no repair")),
         ParamSpec::real("max_angle", QT_TRANSLATE_NOOP("bimesh.edit", "Largest angle wanted"), 120.0, 90.0, 180.0)
             .withUnit("°")
             .asAdvanced(),
@@ -57,6 +60,7 @@ public:
             .withHelp(QT_TRANSLATE_NOOP("bimesh.edit",
                                         "Edges where the surface turns more than this are kept as creases; 180: none")),
         ParamSpec::integer("iterations", QT_TRANSLATE_NOOP("bimesh.edit", "Iterations"), 6, 1, 50).asAdvanced()};
+    for (ParamSpec& p : selectionParams()) info_.params.push_back(std::move(p));
   }
   const StageInfo& info() const override { return info_; }
 
@@ -70,12 +74,14 @@ public:
     o.maxAngle = params.getReal("max_angle");
     o.featureAngle = params.getReal("feature_angle");
     o.iterations = int(params.getInt("iterations"));
+    o.region = selectedFaces(inputs, params, *mesh);
     if (o.method == RefineOptions::Method::Loop && double(mesh->n_faces()) * std::pow(4.0, o.levels) > 5e7)
       throw ParamError(std::to_string(o.levels) + " Loop levels would make more than 50 million faces");
     if (o.method == RefineOptions::Method::Isotropic) {
       // Area over the triangle of the target edge: the faces the result will have, roughly.
       double area = 0;
-      for (auto f : mesh->faces()) area += mesh->calc_face_area(f);
+      for (auto f : mesh->faces())
+        if (o.region.empty() || o.region[f.idx()]) area += mesh->calc_face_area(f);
       if (area / (0.433 * o.targetEdge * o.targetEdge) > 5e7)
         throw ParamError("target_edge " + std::to_string(o.targetEdge) + " would make more than 50 million faces");
     }
@@ -104,10 +110,12 @@ public:
         "Makes the triangles larger: quality-constrained decimation (OpenMesh's Decimater: quadric error "
         "order, bounds on the normal deviation, the aspect ratio, the distance to the input and the "
         "smallest angle, then angle repair on the input's surface), or isotropic remeshing to a longer "
-        "edge. Down to a face count, or as far as the bounds allow. Works on the whole surface (a face selection "
-        "is not supported yet).");
+        "edge. Down to a face count, or as far as the bounds allow. On the whole surface or on a face "
+        "selection: then only the selected faces change, their border stays so they fit the faces around, and "
+        "the triangles grow gradually from the border's size.");
     info_.inputs = {{"surface", kinds(DataKind::Surface), QT_TRANSLATE_NOOP("bimesh.edit", "Surface"),
-                     QT_TRANSLATE_NOOP("bimesh.edit", "The surface to coarsen"), false}};
+                     QT_TRANSLATE_NOOP("bimesh.edit", "The surface to coarsen"), false},
+                    selectionPort(QT_TRANSLATE_NOOP("bimesh.edit", "The region to coarsen; none: the whole surface"))};
     info_.outputs = {{"surface", kinds(DataKind::Surface), QT_TRANSLATE_NOOP("bimesh.edit", "Surface"), "", false}};
     info_.params = {
         ParamSpec::choice(
@@ -119,8 +127,8 @@ public:
         ParamSpec::integer("target_faces", QT_TRANSLATE_NOOP("bimesh.edit", "Target faces"), 0, 0, 1000000000)
             .withHelp(QT_TRANSLATE_NOOP(
                 "bimesh.edit",
-                "Faces wanted in the result; 0: decimate as far as the bounds allow, or remesh to the target "
-                "edge length")),
+                "Faces wanted in the result (the whole surface, with a selection too); 0: decimate as far as the "
+                "bounds allow, or remesh to the target edge length")),
         ParamSpec::length("target_edge", QT_TRANSLATE_NOOP("bimesh.edit", "Target edge length"), Length{0.0, false})
             .withHelp(QT_TRANSLATE_NOOP("bimesh.edit", "Isotropic without a face count: the edge length wanted")),
         ParamSpec::length("max_error", QT_TRANSLATE_NOOP("bimesh.edit", "Largest error"), Length{0.005, true})
@@ -151,6 +159,7 @@ public:
             .withHelp(
                 QT_TRANSLATE_NOOP("bimesh.edit", "Report the Hausdorff distance between the result and the input"))
             .asAdvanced()};
+    for (ParamSpec& p : selectionParams()) info_.params.push_back(std::move(p));
   }
   const StageInfo& info() const override { return info_; }
 
@@ -165,6 +174,7 @@ public:
     o.maxNormalDeviation = params.getReal("max_normal_deviation");
     o.maxAspectRatio = params.getReal("max_aspect_ratio");
     o.featureAngle = params.getReal("feature_angle");
+    o.region = selectedFaces(inputs, params, *mesh);
     ResampleReport rep;
     const Progress coarsening = progress.subRange(0.0, 0.9);
     SurfaceMesh result = coarsenSurface(*mesh, o, coarsening, &rep);

@@ -2,11 +2,14 @@
 
 #include "EditTestSupport.h"
 
+#include <bimesh/edit/FaceList.h>
+
 #include <nlohmann/json.hpp>
 
 #include <sys/wait.h>
 
 #include <fstream>
+#include <set>
 
 using namespace bimesh;
 
@@ -128,4 +131,76 @@ TEST(EditCli, RefineCoarsenSmooth) {
   const SurfaceQuality smooth = readQuality(dir / "smooth.off");
   EXPECT_TRUE(smooth.closed && smooth.manifold);
   EXPECT_NEAR(smooth.volume, coarse.volume, 1e-3 * coarse.volume);
+}
+
+TEST(EditCli, RefineAndCoarsenASelectionFile) {
+  // The cap z > 0.5 of a sphere as a face list given as the stage's selection input: refined,
+  // then coarsened again; the faces outside are written as they were read.
+  const auto dir = test::scratchDir("edit-cli-selection");
+  const auto log = dir / "log.txt";
+  const TriangleArrays sphere = test::icosphere(3);
+  writeOff(dir / "sphere.off", sphere);
+  std::string ids = "# the cap\n";
+  std::size_t selected = 0;
+  for (std::size_t f = 0; f < sphere.triangles.size(); ++f) {
+    const Triangle& t = sphere.triangles[f];
+    if ((sphere.points[t[0]] + sphere.points[t[1]] + sphere.points[t[2]]).z() / 3.0 <= 0.5) continue;
+    ids += std::to_string(f) + "\n";
+    ++selected;
+  }
+  test::writeText(dir / "cap.txt", ids);
+  ASSERT_EQ(runCli("run surface.refine -i " + (dir / "sphere.off").string() + " -i " + (dir / "cap.txt").string() + " -o " +
+                       (dir / "fine.off").string() + " -p target_edge=1%",
+                   log),
+            0)
+      << test::readText(log);
+  EXPECT_NE(test::readText(log).find("selected faces"), std::string::npos) << test::readText(log);
+  auto input = readFile(dir / "sphere.off").data.get<SurfaceMesh>();
+  auto fine = readFile(dir / "fine.off").data.get<SurfaceMesh>();
+  ASSERT_TRUE(input && fine);
+  const SurfaceQuality q = test::expectValid(*fine, true);
+  EXPECT_GE(q.minAngle, 30.0);
+  EXPECT_GT(q.triangles, sphere.triangles.size() + 4 * selected);
+  // Every face outside the cap is in the result, corner for corner.
+  auto key = [](const SurfaceMesh& m, SurfaceMesh::FaceHandle f) {
+    std::vector<std::array<long long, 3>> c;
+    for (auto v : m.fv_range(f))
+      c.push_back({std::llround(m.point(v)[0] * 1e6), std::llround(m.point(v)[1] * 1e6), std::llround(m.point(v)[2] * 1e6)});
+    std::rotate(c.begin(), std::min_element(c.begin(), c.end()), c.end());
+    return c;
+  };
+  std::multiset<std::vector<std::array<long long, 3>>> after;
+  for (auto f : fine->faces()) after.insert(key(*fine, f));
+  std::size_t missing = 0, kept = 0;
+  const std::vector<std::int32_t> list = readFaceList(dir / "cap.txt");
+  std::vector<char> inCap(input->n_faces(), 0);
+  for (std::int32_t f : list) inCap[f] = 1;
+  for (auto f : input->faces()) {
+    if (inCap[f.idx()]) continue;
+    ++kept;
+    const auto it = after.find(key(*input, f));
+    if (it == after.end()) ++missing;
+    else after.erase(it);
+  }
+  EXPECT_EQ(kept, sphere.triangles.size() - selected);
+  EXPECT_EQ(missing, 0u);
+  // The same selection by role, to coarsen: fewer faces than the input.
+  ASSERT_EQ(runCli("run surface.coarsen -i " + (dir / "sphere.off").string() + " -i selection=" + (dir / "cap.txt").string() +
+                       " -o " + (dir / "coarse.off").string() + " -p target_faces=" +
+                       std::to_string(sphere.triangles.size() - selected / 2),
+                   log),
+            0)
+      << test::readText(log);
+  const SurfaceQuality coarse = readQuality(dir / "coarse.off");
+  EXPECT_TRUE(coarse.closed && coarse.manifold);
+  EXPECT_LT(coarse.triangles, sphere.triangles.size());
+  EXPECT_GE(coarse.minAngle, 20.0);
+  // A face id the surface does not have is bad input.
+  test::writeText(dir / "bad.txt", "1280\n");
+  EXPECT_EQ(runCli("run surface.refine -i " + (dir / "sphere.off").string() + " -i " + (dir / "bad.txt").string() + " -o " +
+                       (dir / "x.off").string(),
+                   log),
+            3)
+      << test::readText(log);
+  EXPECT_FALSE(std::filesystem::exists(dir / "x.off"));
 }

@@ -105,21 +105,6 @@ TEST(Refine, IsotropicToATargetLengthKeepsThirtyDegrees) {
   EXPECT_LT(test::relativeHausdorff(sphere, m), 0.005);
 }
 
-TEST(Refine, ASelectionIsRefusedForNow) {
-  // Remeshing only a region is not finished (the region can cross the faces around it).
-  const SurfaceMesh sphere = buildSurfaceMesh(test::icosphere(3));
-  RefineOptions o;
-  o.targetEdge = 0.04;
-  o.region = regionOf(sphere, [](const Vec3& c) { return c.z() > 0.5; });
-  EXPECT_THROW(refineSurface(sphere, o, test::quietProgress()), ParamError);
-  CoarsenOptions c;
-  c.region = o.region;
-  c.targetFaces = 100;
-  EXPECT_THROW(coarsenSurface(sphere, c, test::quietProgress()), ParamError);
-  o.region.assign(sphere.n_faces(), 1);  // all of it is the whole surface
-  test::expectValid(refineSurface(sphere, o, test::quietProgress()), true);
-}
-
 TEST(Coarsen, DecimateToATenthWithinHalfAPercent) {
   // 100,000 triangles of a torus down to 10,000.
   const SurfaceMesh torus = buildSurfaceMesh(test::torus(3, 1, 500, 100));
@@ -155,4 +140,21 @@ TEST(Coarsen, IsotropicToATenthKeepsTwentyDegrees) {
   CoarsenOptions none;
   none.method = CoarsenOptions::Method::Isotropic;
   EXPECT_THROW(coarsenSurface(torus, none, test::quietProgress()), ParamError);
+}
+
+TEST(Refine, TheWholeBunnyKeepsThirtyDegrees) {
+  // A smooth real input (the adaptively remeshed bunny, 26.7° at least) refined to 0.5% of its
+  // diagonal: at least 30° everywhere, on the input.
+  BIMESH_SHARED_SURFACE(bunny, "surface-geom/pmp_bunny_adaptive.off");
+  RefineOptions o;
+  o.targetEdge = 0.005 * bunny->bounds().diagonal();
+  ResampleReport rep;
+  const SurfaceMesh m = refineSurface(*bunny, o, test::quietProgress(), &rep);
+  const SurfaceQuality q = test::expectValid(m, true);
+  EXPECT_GT(q.triangles, 2 * bunny->n_faces());
+  EXPECT_GE(q.minAngle, 30.0);
+  EXPECT_LE(q.maxAngle, 120.0);
+  EXPECT_LT(test::relativeHausdorff(*bunny, m), 0.002);
+  const TriangleArrays a = toArrays(m, false);
+  EXPECT_EQ(countSelfIntersections(a.points, a.triangles), 0u);
 }

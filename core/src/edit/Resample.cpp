@@ -1,6 +1,7 @@
 #include <bimesh/core/Error.h>
 #include <bimesh/edit/Resample.h>
 #include <bimesh/edit/SurfaceEditing.h>
+#include <bimesh/geometry/SelfIntersection.h>
 #include <bimesh/geometry/TriangleBvh.h>
 #include <bimesh/quality/Quality.h>
 #include <bimesh/remesh/SurfaceImprove.h>
@@ -13,7 +14,11 @@
 #include <OpenMesh/Tools/Subdivider/Uniform/LoopT.hh>
 
 #include <algorithm>
+#include <climits>
 #include <cmath>
+#include <deque>
+#include <set>
+#include <unordered_map>
 
 namespace bimesh {
 namespace {
@@ -21,6 +26,7 @@ namespace {
 using VH = SurfaceMesh::VertexHandle;
 using FH = SurfaceMesh::FaceHandle;
 using HH = SurfaceMesh::HalfedgeHandle;
+using EH = SurfaceMesh::EdgeHandle;
 
 constexpr double kDeg = 180.0 / M_PI;
 
@@ -48,75 +54,444 @@ bool coversNone(const SurfaceMesh& m, const std::vector<char>& region) {
   return true;
 }
 
-// Edge length wanted in a patch cut from a surface: the border's own length at the border,
-// blending smoothly into the target over about two of the longer of both.
-class BlendedSizing {
+std::size_t countOf(const std::vector<char>& region) {
+  return std::size_t(std::count_if(region.begin(), region.end(), [](char c) { return c != 0; }));
+}
+
+// ---------------------------------------------------------------------------------------------
+// Work on a region: the region's faces are cut out as a patch (its vertices remember where they
+// came from), remeshed by themselves with their border fixed, and put back in place of the
+// faces they were cut from. The faces around stay exactly as they were.
+
+// The edges of a region's border (of a patch, or of a face mask on a surface) and, at any point,
+// the nearest of them: its length and how far it is.
+class BorderField {
 public:
-  BlendedSizing(const SurfaceMesh& patch, double target) : target_(target) {
-    for (const auto& loop : boundaryLoops(patch))
-      for (HH h : loop) {
-        const Vec3 a = patch.position(patch.from_vertex_handle(h)), b = patch.position(patch.to_vertex_handle(h));
-        segments_.triangles.push_back({std::int32_t(segments_.points.size()), std::int32_t(segments_.points.size() + 1),
-                                       std::int32_t(segments_.points.size() + 1)});
-        segments_.points.push_back(a);
-        segments_.points.push_back(b);
-        length_.push_back((b - a).norm());
-      }
+  void add(const Vec3& a, const Vec3& b) {
+    const std::int32_t i = std::int32_t(segments_.points.size());
+    segments_.triangles.push_back({i, i + 1, i + 1});  // a segment as a flat triangle (a, b, b)
+    segments_.points.push_back(a);
+    segments_.points.push_back(b);
+    length_.push_back((b - a).norm());
+  }
+  void build() {
     if (!segments_.triangles.empty()) tree_ = TriangleBvh(segments_.points, segments_.triangles);
   }
-  double operator()(const Vec3& p) const {
-    if (tree_.empty()) return target_;
+  bool empty() const { return tree_.empty(); }
+  // {distance to the border, length of the nearest border edge}
+  std::pair<double, double> nearest(const Vec3& p) const {
     const TriangleBvh::ClosestHit hit = tree_.closest(p);
-    const double border = length_[hit.triangle];
-    double s = std::clamp(std::sqrt(hit.distanceSquared) / (2.0 * std::max(border, target_)), 0.0, 1.0);
-    s = s * s * (3 - 2 * s);
-    return border + (target_ - border) * s;
+    return {std::sqrt(hit.distanceSquared), length_[hit.triangle]};
+  }
+
+  static BorderField ofPatch(const SurfaceMesh& patch) {
+    BorderField field;
+    for (const auto& loop : boundaryLoops(patch))
+      for (HH h : loop) field.add(patch.position(patch.from_vertex_handle(h)), patch.position(patch.to_vertex_handle(h)));
+    field.build();
+    return field;
+  }
+  // The edges between a face of the region and a face (or the hole) outside it.
+  static BorderField ofRegion(const SurfaceMesh& m, const std::vector<char>& region) {
+    BorderField field;
+    auto in = [&](FH f) { return f.is_valid() && region[f.idx()]; };
+    for (HH h : m.halfedges())
+      if (in(m.face_handle(h)) && !in(m.face_handle(m.opposite_halfedge_handle(h))))
+        field.add(m.position(m.from_vertex_handle(h)), m.position(m.to_vertex_handle(h)));
+    field.build();
+    return field;
   }
 
 private:
-  double target_;
-  TriangleArrays segments_;  // border edges as flat triangles (a, b, b)
+  TriangleArrays segments_;
   std::vector<double> length_;
   TriangleBvh tree_;
 };
 
-// Isotropic remeshing of the mesh (or of one region of it, its border fixed), projected onto the
-// surface as it was, then angle repair.
-SurfaceMesh remeshRegion(SurfaceMesh mesh, const std::vector<char>& region, double target, int iterations,
-                         double minAngle, double maxAngle, double featureAngle, const Progress& progress) {
-  IsotropicOptions iso;
-  iso.targetEdge = target;
-  iso.iterations = iterations;
-  iso.featureAngle = featureAngle;
-  AngleRepairOptions repair;
-  repair.minAngle = minAngle;
-  repair.maxAngle = maxAngle;
-  repair.featureAngle = featureAngle;
-  const Progress remeshing = progress.subRange(0.0, 0.7), repairing = progress.subRange(0.7, 1.0);
-  if (coversAll(mesh, region)) {
-    const TriangleArrays reference = toArrays(mesh, false);
-    const TriangleBvh tree(reference.points, reference.triangles);
-    const ShapeConstraint shape{&tree, 0, &reference};
-    remeshIsotropic(mesh, iso, shape, &remeshing);
-    if (minAngle > 0) repairAngles(mesh, repair, shape, &repairing);
-    mesh.garbage_collection();
-    return mesh;
+// Edge length wanted in a patch: the border's own length at the border, blending smoothly
+// (smoothstep) into the target over about two of the longer of both.
+class BlendedSizing {
+public:
+  BlendedSizing(const SurfaceMesh& patch, double target) : target_(target), border_(BorderField::ofPatch(patch)) {}
+  double operator()(const Vec3& p) const {
+    if (border_.empty()) return target_;
+    const auto [distance, length] = border_.nearest(p);
+    double s = std::clamp(distance / (2.0 * std::max(length, target_)), 0.0, 1.0);
+    s = s * s * (3 - 2 * s);
+    return length + (target_ - length) * s;
   }
-  SurfaceMesh patch = extractPatch(mesh, region);
-  const TriangleArrays reference = toArrays(patch, false);
+
+private:
+  double target_;
+  BorderField border_;
+};
+
+// Guards. A patch's border vertices are the only ones it shares with the rest of the surface,
+// so the one way a remeshed patch can fail to fit back is an edge inside it between two border
+// vertices that the surface already joins outside (that edge would get three faces) or that are
+// copies of one surface vertex. Each such pair gets a guard: a face of its own on the two
+// vertices and a new one, all of its edges border edges. The remeshing never touches border
+// edges and vertices, and it never makes an edge that exists already, so it never makes these.
+constexpr int kGuardOrigin = -1;  // kOriginProperty of a guard's third vertex
+
+std::size_t addGuards(SurfaceMesh& patch, const SurfaceMesh& surface) {
+  OpenMesh::VPropHandleT<int> origin;
+  if (!patch.get_property_handle(origin, kOriginProperty)) return 0;
+  std::unordered_multimap<int, VH> copies;  // surface vertex -> its border vertices in the patch
+  for (VH v : patch.vertices())
+    if (patch.is_boundary(v) && patch.property(origin, v) > 0) copies.emplace(patch.property(origin, v) - 1, v);
+  std::set<std::pair<int, int>> pairs;
+  for (const auto& [o, v] : copies) {
+    auto consider = [&, v = v](int surfaceVertex) {
+      const auto [lo, hi] = copies.equal_range(surfaceVertex);
+      for (auto it = lo; it != hi; ++it) {
+        const VH w = it->second;
+        if (w != v && !patch.find_halfedge(v, w).is_valid()) pairs.insert(std::minmax(v.idx(), w.idx()));
+      }
+    };
+    consider(o);
+    for (VH n : surface.vv_range(surface.vertex_handle(o))) consider(n.idx());
+  }
+  std::size_t added = 0;
+  for (const auto& [i, j] : pairs) {
+    const VH a = patch.vertex_handle(i), b = patch.vertex_handle(j);
+    const Vec3 pa = patch.position(a), pb = patch.position(b);
+    const Vec3 along = pb - pa;
+    const Vec3 aside = along.norm() > 0 ? Vec3(along.unitOrthogonal()) : Vec3::UnitX();
+    const VH g = patch.add_vertex(SurfaceMesh::toPoint(0.5 * (pa + pb) + 0.5 * std::max(along.norm(), 1e-9) * aside));
+    patch.property(origin, g) = kGuardOrigin;
+    if (!patch.add_face(a, b, g).is_valid() && !patch.add_face(b, a, g).is_valid())
+      throw StageFailure("internal error: a guard face could not be added to the region");
+    ++added;
+  }
+  return added;
+}
+
+void removeGuards(SurfaceMesh& patch) {
+  OpenMesh::VPropHandleT<int> origin;
+  if (!patch.get_property_handle(origin, kOriginProperty)) return;
+  for (VH v : patch.vertices())
+    if (patch.property(origin, v) == kGuardOrigin) patch.delete_vertex(v, false);
+  patch.garbage_collection();
+}
+
+// Intersections between the triangles of `piece` and those of `kept`, and among the triangles
+// of `piece` (beyond shared corners, by coordinates).
+std::size_t crossings(const TriangleArrays& piece, const TriangleArrays& kept, const TriangleBvh& keptTree) {
+  std::size_t count = findSelfIntersections(piece.points, piece.triangles).size();
+  if (keptTree.empty()) return count;
+  for (const Triangle& t : piece.triangles) {
+    const std::array<Vec3, 3> c{piece.points[t[0]], piece.points[t[1]], piece.points[t[2]]};
+    BoundingBox box;
+    for (const Vec3& q : c) box.extend(q);
+    keptTree.forEachInBox(box, [&](std::int32_t s) {
+      const Triangle& u = kept.triangles[s];
+      count += trianglesIntersect(c, {kept.points[u[0]], kept.points[u[1]], kept.points[u[2]]});
+    });
+  }
+  return count;
+}
+
+// A region of a surface, cut out to be worked on and put back.
+class Region {
+public:
+  // `before`: the selected faces as they were in the input, when the surface is a decimated
+  // one (the crossings of the result are compared with theirs); default: the region's faces.
+  Region(const SurfaceMesh& surface, std::vector<char> mask, const TriangleArrays* before = nullptr)
+      : surface_(surface), mask_(std::move(mask)) {
+    mask_.resize(surface.n_faces(), 0);
+    if (before) original_ = *before;
+  }
+
+  // The region's faces as a patch of their own, with guards (see addGuards).
+  SurfaceMesh cut() {
+    SurfaceMesh patch = extractPatch(surface_, mask_);
+    if (original_.triangles.empty()) original_ = toArrays(patch, false);
+    // Only the border stays: inner vertices move, so they go back as new vertices.
+    OpenMesh::VPropHandleT<int> origin;
+    patch.get_property_handle(origin, kOriginProperty);
+    for (VH v : patch.vertices())
+      if (!patch.is_boundary(v)) patch.property(origin, v) = 0;
+    addGuards(patch, surface_);
+    return patch;
+  }
+
+  // The surface with the region's faces replaced by the patch's. Throws StageFailure when the
+  // patch does not fit (it would make the surface non-manifold) or crosses the faces around it
+  // or itself where the region did not.
+  SurfaceMesh putBack(SurfaceMesh& patch, std::vector<std::string>* log = nullptr) {
+    removeGuards(patch);
+    std::size_t split = 0;
+    SurfaceMesh result = replaceFaces(surface_, mask_, {&patch}, &split);
+    if (split)
+      throw StageFailure("internal error: the remeshed region does not fit back (" + std::to_string(split) + " vertices)");
+    const TriangleArrays piece = toArrays(patch, false);
+    // The faces kept around the region, near enough to meet it.
+    BoundingBox box;
+    for (const Vec3& p : piece.points) box.extend(p);
+    for (const Vec3& p : original_.points) box.extend(p);
+    const Vec3 margin = Vec3::Constant(1e-6 * std::max(box.diagonal(), 1e-300));
+    box.extend(box.min - margin);
+    box.extend(box.max + margin);
+    TriangleArrays kept;
+    kept.points.reserve(surface_.n_vertices());
+    for (std::size_t i = 0; i < surface_.n_vertices(); ++i) kept.points.push_back(surface_.position(VH(int(i))));
+    for (FH f : surface_.faces()) {
+      if (mask_[f.idx()]) continue;
+      Triangle t;
+      int k = 0;
+      BoundingBox own;
+      for (VH v : surface_.fv_range(f)) {
+        t[k++] = v.idx();
+        own.extend(kept.points[v.idx()]);
+      }
+      if ((own.min.array() <= box.max.array()).all() && (own.max.array() >= box.min.array()).all())
+        kept.triangles.push_back(t);
+    }
+    const TriangleBvh keptTree = kept.triangles.empty() ? TriangleBvh() : TriangleBvh(kept.points, kept.triangles);
+    const std::size_t before = crossings(original_, kept, keptTree), after = crossings(piece, kept, keptTree);
+    if (after > before)
+      throw StageFailure("the reworked selection would cross itself or the surface around it (" +
+                         std::to_string(after - before) +
+                         " pairs of triangles); select a larger or smoother region, or work on the whole surface");
+    if (log)
+      log->push_back("worked on the " + std::to_string(original_.triangles.size()) + " selected faces (" +
+                     std::to_string(piece.triangles.size()) + " now); the " +
+                     std::to_string(surface_.n_faces() - countOf(mask_)) + " others are as they were");
+    return result;
+  }
+
+private:
+  const SurfaceMesh& surface_;
+  std::vector<char> mask_;
+  TriangleArrays original_;
+};
+
+// ---------------------------------------------------------------------------------------------
+
+struct RemeshBounds {
+  int iterations = 6;
+  double minAngle = 30, maxAngle = 120, featureAngle = 180;
+};
+
+// The smallest and largest angle of a patch's faces, guards left out.
+std::pair<double, double> patchAngles(const SurfaceMesh& patch) {
+  OpenMesh::VPropHandleT<int> origin;
+  const bool hasOrigin = patch.get_property_handle(origin, kOriginProperty);
+  double lo = 180, hi = 0;
+  for (FH f : patch.faces()) {
+    std::array<Vec3, 3> p;
+    int k = 0;
+    bool guard = false;
+    for (VH v : patch.fv_range(f)) {
+      guard |= hasOrigin && patch.property(origin, v) == kGuardOrigin;
+      p[k++] = patch.position(v);
+    }
+    if (guard) continue;
+    const auto t = triangleAngles(p[0], p[1], p[2]);
+    lo = std::min({lo, t[0], t[1], t[2]});
+    hi = std::max({hi, t[0], t[1], t[2]});
+  }
+  return {lo, hi};
+}
+
+// Isotropic remeshing (to a target length or a sizing field), projected onto the reference,
+// then angle repair. A patch keeps its border (so it fits the rest); a whole open surface may
+// split its border edges.
+void remeshOnto(SurfaceMesh& mesh, const TriangleArrays& reference, double target, const RemeshBounds& b,
+                std::function<double(const Vec3&)> sizing, bool patch, const Progress& progress) {
   const TriangleBvh tree(reference.points, reference.triangles);
   const ShapeConstraint shape{&tree, 0, &reference};
+  IsotropicOptions iso;
+  iso.targetEdge = target;
+  iso.iterations = b.iterations;
+  iso.featureAngle = b.featureAngle;
+  iso.keepBoundary = patch;
+  iso.sizing = std::move(sizing);
+  AngleRepairOptions repair;
+  repair.minAngle = b.minAngle;
+  repair.maxAngle = b.maxAngle;
+  repair.featureAngle = b.featureAngle;
+  // A patch gets up to two more short rounds where the border's fixed vertices left the repair
+  // stuck.
+  const int rounds = patch && b.minAngle > 0 ? 3 : 1;
+  for (int round = 0; round < rounds; ++round) {
+    if (round > 0) {
+      const auto [lo, hi] = patchAngles(mesh);
+      if (lo >= b.minAngle && hi <= b.maxAngle) break;
+      iso.iterations = 2;
+    }
+    const double start = round == 0 ? 0.0 : 0.7 + 0.1 * round;
+    const Progress remeshing = progress.subRange(start, round == 0 ? 0.6 : start + 0.05);
+    const Progress repairing = progress.subRange(round == 0 ? 0.6 : start + 0.05, round == 0 ? 0.8 : start + 0.1);
+    remeshIsotropic(mesh, iso, shape, &remeshing);
+    if (b.minAngle > 0) repairAngles(mesh, repair, shape, &repairing);
+  }
+  mesh.garbage_collection();
+}
+
+// Faces of a patch whose three edges are all on its border (a selected face on its own) have
+// no edge the remeshing may split: those longer than the target are split at their centroid.
+void splitLoneFaces(SurfaceMesh& patch, double target) {
+  OpenMesh::VPropHandleT<int> origin;
+  patch.get_property_handle(origin, kOriginProperty);
+  std::vector<FH> lone;
+  for (FH f : patch.faces()) {
+    bool allBorder = true, guard = false;
+    double longest = 0;
+    for (HH h : patch.fh_range(f)) {
+      allBorder &= patch.is_boundary(patch.edge_handle(h));
+      guard |= patch.property(origin, patch.to_vertex_handle(h)) == kGuardOrigin;
+      longest = std::max(longest, double(patch.calc_edge_length(h)));
+    }
+    if (allBorder && !guard && longest > 4.0 / 3.0 * target) lone.push_back(f);
+  }
+  for (FH f : lone) patch.split(f, patch.add_vertex(patch.calc_face_centroid(f)));
+}
+
+// Isotropic remeshing of the mesh, or of one region of it: its border stays and the edge length
+// blends from the border's into the target.
+SurfaceMesh remeshRegion(SurfaceMesh mesh, const std::vector<char>& region, double target, const RemeshBounds& b,
+                         const Progress& progress, std::vector<std::string>& log) {
+  if (coversAll(mesh, region)) {
+    const TriangleArrays reference = toArrays(mesh, false);
+    remeshOnto(mesh, reference, target, b, {}, false, progress);
+    return mesh;
+  }
+  Region work(mesh, region);
+  SurfaceMesh patch = work.cut();
+  const TriangleArrays reference = toArrays(patch, false);
   const BlendedSizing sizing(patch, target);
-  iso.keepBoundary = true;
-  iso.sizing = [&sizing](const Vec3& p) { return sizing(p); };
-  remeshIsotropic(patch, iso, shape, &remeshing);
-  if (minAngle > 0) repairAngles(patch, repair, shape, &repairing);
-  splitEdgesJoinedOutside(patch, mesh, region);
-  std::size_t split = 0;
-  SurfaceMesh result = replaceFaces(mesh, region, {&patch}, &split);
-  if (split) throw StageFailure("internal error: the remeshed region does not fit back (" + std::to_string(split) + " vertices)");
+  splitLoneFaces(patch, target);
+  remeshOnto(patch, reference, target, b, [&sizing](const Vec3& p) { return sizing(p); }, true, progress);
+  return work.putBack(patch, &log);
+}
+
+// One step of Loop subdivision of a patch whose border stays: inner vertices and inner edges get
+// Loop's masks (their whole stencil is in the patch), border vertices keep their place and
+// border edges are not split, so a face on the border is split in three or two instead of four.
+// Loop's moves fade in over `fade` rings from the border.
+SurfaceMesh loopKeepingBorder(const SurfaceMesh& patch, int fade) {
+  OpenMesh::VPropHandleT<int> origin;
+  const bool hasOrigin = patch.get_property_handle(origin, kOriginProperty);
+  const std::size_t nv = patch.n_vertices();
+  std::vector<int> ring(nv, INT_MAX);
+  std::deque<VH> queue;
+  for (VH v : patch.vertices())
+    if (patch.is_boundary(v)) {
+      ring[v.idx()] = 0;
+      queue.push_back(v);
+    }
+  while (!queue.empty()) {
+    const VH v = queue.front();
+    queue.pop_front();
+    for (VH w : patch.vv_range(v))
+      if (ring[w.idx()] == INT_MAX) {
+        ring[w.idx()] = ring[v.idx()] + 1;
+        queue.push_back(w);
+      }
+  }
+  auto weight = [fade](double rings) { return std::clamp(rings / double(fade), 0.0, 1.0); };
+  TriangleArrays out;
+  out.points.resize(nv);
+  for (VH v : patch.vertices()) {
+    const Vec3 p = patch.position(v);
+    if (patch.is_boundary(v)) {
+      out.points[v.idx()] = p;
+      continue;
+    }
+    const double n = double(patch.valence(v));
+    const double c = 3.0 / 8.0 + 0.25 * std::cos(2.0 * M_PI / n);
+    const double beta = (5.0 / 8.0 - c * c) / n;
+    Vec3 sum = Vec3::Zero();
+    for (VH w : patch.vv_range(v)) sum += patch.position(w);
+    const Vec3 loop = (1.0 - n * beta) * p + beta * sum;
+    out.points[v.idx()] = p + weight(ring[v.idx()]) * (loop - p);
+  }
+  std::vector<std::int32_t> edgePoint(patch.n_edges(), -1);
+  for (EH e : patch.edges()) {
+    if (patch.is_boundary(e)) continue;
+    const HH h = patch.halfedge_handle(e, 0), o = patch.halfedge_handle(e, 1);
+    const VH a = patch.from_vertex_handle(h), b = patch.to_vertex_handle(h);
+    const Vec3 pa = patch.position(a), pb = patch.position(b);
+    const Vec3 pc = patch.position(patch.to_vertex_handle(patch.next_halfedge_handle(h)));
+    const Vec3 pd = patch.position(patch.to_vertex_handle(patch.next_halfedge_handle(o)));
+    const Vec3 middle = 0.5 * (pa + pb), loop = 0.375 * (pa + pb) + 0.125 * (pc + pd);
+    edgePoint[e.idx()] = std::int32_t(out.points.size());
+    out.points.push_back(middle + weight(0.5 * (ring[a.idx()] + ring[b.idx()])) * (loop - middle));
+  }
+  auto shorter = [&](std::int32_t a, std::int32_t b, std::int32_t c, std::int32_t d) {
+    return (out.points[a] - out.points[b]).squaredNorm() <= (out.points[c] - out.points[d]).squaredNorm();
+  };
+  for (FH f : patch.faces()) {
+    std::array<std::int32_t, 3> v, m;  // corners, and the new points of edges v[i] v[i+1]
+    int k = 0;
+    for (HH h : patch.fh_range(f)) {
+      v[k] = patch.from_vertex_handle(h).idx();
+      m[k++] = edgePoint[patch.edge_handle(h).idx()];
+    }
+    const int split = int(m[0] >= 0) + int(m[1] >= 0) + int(m[2] >= 0);
+    if (split == 0) {
+      out.triangles.push_back({v[0], v[1], v[2]});
+    } else if (split == 3) {
+      out.triangles.push_back({v[0], m[0], m[2]});
+      out.triangles.push_back({v[1], m[1], m[0]});
+      out.triangles.push_back({v[2], m[2], m[1]});
+      out.triangles.push_back({m[0], m[1], m[2]});
+    } else if (split == 2) {  // the border edge first: v0 v1, then m1 on v1 v2 and m2 on v2 v0
+      const int r = m[0] < 0 ? 0 : m[1] < 0 ? 1 : 2;
+      const std::int32_t a = v[r], b = v[(r + 1) % 3], c = v[(r + 2) % 3], mb = m[(r + 1) % 3], mc = m[(r + 2) % 3];
+      out.triangles.push_back({c, mc, mb});
+      if (shorter(a, mb, b, mc)) {
+        out.triangles.push_back({a, b, mb});
+        out.triangles.push_back({a, mb, mc});
+      } else {
+        out.triangles.push_back({a, b, mc});
+        out.triangles.push_back({b, mb, mc});
+      }
+    } else {  // one inner edge, split: v0 m0 v1
+      const int r = m[0] >= 0 ? 0 : m[1] >= 0 ? 1 : 2;
+      const std::int32_t a = v[r], b = v[(r + 1) % 3], c = v[(r + 2) % 3], ma = m[r];
+      out.triangles.push_back({a, ma, c});
+      out.triangles.push_back({ma, b, c});
+    }
+  }
+  SurfaceMesh result = buildSurfaceMesh(out);
+  OpenMesh::VPropHandleT<int> resultOrigin;
+  result.add_property(resultOrigin, kOriginProperty);
+  for (VH v : result.vertices())
+    result.property(resultOrigin, v) = hasOrigin && std::size_t(v.idx()) < nv ? patch.property(origin, VH(v.idx())) : 0;
   return result;
 }
+
+double meanEdgeLength(const SurfaceMesh& m) {
+  double sum = 0;
+  for (EH e : m.edges()) sum += m.calc_edge_length(e);
+  return m.n_edges() ? sum / double(m.n_edges()) : 0.0;
+}
+
+// Loop subdivision of a region: subdivided with its border kept (see loopKeepingBorder), then
+// graded into the border by isotropic remeshing on the subdivided surface.
+SurfaceMesh loopRegion(const SurfaceMesh& mesh, const std::vector<char>& region, int levels, const RemeshBounds& b,
+                       const Progress& progress, std::vector<std::string>& log) {
+  Region work(mesh, region);
+  SurfaceMesh patch = work.cut();
+  removeGuards(patch);  // added again below, for the remeshing
+  const double target = meanEdgeLength(patch) / std::pow(2.0, levels);
+  for (int level = 0; level < levels; ++level) {
+    progress.throwIfCancelled();
+    progress.report(0.2 * level / levels, "Loop subdivision");
+    patch = loopKeepingBorder(patch, 2 << level);
+  }
+  addGuards(patch, mesh);
+  const TriangleArrays reference = toArrays(patch, false);
+  const BlendedSizing sizing(patch, target);
+  remeshOnto(patch, reference, target, b, [&sizing](const Vec3& p) { return sizing(p); }, true,
+             progress.subRange(0.2, 1.0));
+  return work.putBack(patch, &log);
+}
+
+// ---------------------------------------------------------------------------------------------
 
 // Refuses collapses that would make an angle smaller than the bound, unless the faces around
 // already had a smaller one (then no new angle may be smaller than that).
@@ -153,6 +528,37 @@ private:
   double bound_ = 20.0;
 };
 
+// Decimating a region: the edges a collapse makes may be no longer than the region's border
+// edge nearest to them plus a share of their distance from the border, so the triangles grow
+// gradually from the border's size instead of jumping to the decimated size next to it.
+template <class MeshT>
+class ModGradingT : public OpenMesh::Decimater::ModBaseT<MeshT> {
+public:
+  DECIMATING_MODULE(ModGradingT, MeshT, Grading);
+  explicit ModGradingT(MeshT& mesh) : Base(mesh, true), mesh_(Base::mesh()) {}
+  void setBorder(const BorderField* border, double growth) {
+    border_ = border;
+    growth_ = growth;
+  }
+
+  float collapse_priority(const CollapseInfo& ci) override {
+    if (!border_ || border_->empty()) return float(Base::LEGAL_COLLAPSE);
+    const Vec3 p1 = SurfaceMesh::toVec(ci.p1);
+    for (VH w : mesh_.vv_range(ci.v0)) {
+      if (w == ci.v1) continue;
+      const Vec3 q = mesh_.position(w);
+      const auto [distance, length] = border_->nearest(0.5 * (p1 + q));
+      if ((q - p1).norm() > length + growth_ * distance) return float(Base::ILLEGAL_COLLAPSE);
+    }
+    return float(Base::LEGAL_COLLAPSE);
+  }
+
+private:
+  MeshT& mesh_;
+  const BorderField* border_ = nullptr;
+  double growth_ = 0.5;
+};
+
 class DecimationObserver : public OpenMesh::Decimater::Observer {
 public:
   DecimationObserver(const Progress& progress, std::size_t expected)
@@ -179,16 +585,22 @@ void markCreases(SurfaceMesh& m, double featureAngle) {
   }
 }
 
-SurfaceMesh decimate(SurfaceMesh mesh, const CoarsenOptions& o, const TriangleArrays& input, const TriangleBvh& inputTree,
-                     const Progress& progress) {
+// How fast the triangles of a decimated region may grow away from its border: an edge may be as
+// long as the nearest border edge plus this share of its distance from the border.
+constexpr double kRegionGrowth = 0.5;
+
+SurfaceMesh decimate(SurfaceMesh mesh, const CoarsenOptions& o, const TriangleArrays& reference,
+                     const TriangleBvh& inputTree, const Progress& progress, std::vector<std::string>& log) {
   const bool local = !coversAll(mesh, o.region);
+  const TriangleArrays selectedBefore = local ? toArrays(extractPatch(mesh, o.region), false) : TriangleArrays();
   OpenMesh::FPropHandleT<bool> inRegion;
   mesh.add_property(inRegion);
   for (FH f : mesh.faces()) mesh.property(inRegion, f) = !local || o.region[f.idx()];
-  if (local)
+  if (local)  // the region's border and everything outside stay
     for (VH v : mesh.vertices())
       for (FH f : mesh.vf_range(v))
         if (!mesh.property(inRegion, f)) mesh.status(v).set_locked(true);
+  const BorderField border = local ? BorderField::ofRegion(mesh, o.region) : BorderField();
   mesh.update_normals();
   markCreases(mesh, o.featureAngle);
   auto collapse = [&](SurfaceMesh& target, double angleBound) {
@@ -212,6 +624,11 @@ SurfaceMesh decimate(SurfaceMesh mesh, const CoarsenOptions& o, const TriangleAr
     if (angleBound > 0) {
       decimater.add(angles);
       decimater.module(angles).setMinAngle(angleBound);
+    }
+    typename ModGradingT<SurfaceMesh>::Handle grading;
+    if (local) {
+      decimater.add(grading);
+      decimater.module(grading).setBorder(&border, kRegionGrowth);
     }
     if (!decimater.initialize()) throw StageFailure("internal error: the decimater did not start");
     const std::size_t faces = target.n_faces();
@@ -237,71 +654,82 @@ SurfaceMesh decimate(SurfaceMesh mesh, const CoarsenOptions& o, const TriangleAr
   for (VH v : mesh.vertices()) mesh.status(v).set_locked(false);
   for (auto e : mesh.edges()) mesh.status(e).set_feature(false);
   for (VH v : mesh.vertices()) mesh.status(v).set_feature(false);
-  if (o.minAngle <= 0) return mesh;
+  std::vector<char> region(mesh.n_faces(), 0);
+  for (FH f : mesh.faces()) region[f.idx()] = mesh.property(inRegion, f);
+  mesh.remove_property(inRegion);
 
-  // Lift the angles still below the bound, on the input's surface and within the error bound.
   AngleRepairOptions repair;
   repair.minAngle = o.minAngle;
   repair.maxAngle = std::max(120.0, 180.0 - 2.0 * o.minAngle);
   repair.featureAngle = o.featureAngle;
-  const ShapeConstraint shape{&inputTree, o.maxError, &input};
+  const ShapeConstraint shape{&inputTree, o.maxError, &reference};
   const Progress repairing = progress.subRange(0.8, 1.0);
-  std::vector<char> region(mesh.n_faces(), 0);
-  for (FH f : mesh.faces()) region[f.idx()] = mesh.property(inRegion, f);
-  mesh.remove_property(inRegion);
   if (!local) {
-    repairAngles(mesh, repair, shape, &repairing);
+    // Lift the angles still below the bound, on the input's surface and within the error bound.
+    if (o.minAngle > 0) repairAngles(mesh, repair, shape, &repairing);
     mesh.garbage_collection();
     return mesh;
   }
-  SurfaceMesh patch = extractPatch(mesh, region);
-  repairAngles(patch, repair, shape, &repairing);
-  splitEdgesJoinedOutside(patch, mesh, region);
-  return replaceFaces(mesh, region, {&patch});
+  // The decimated region goes back into the input: the same faces around, checked for crossings.
+  Region work(mesh, region, &selectedBefore);
+  SurfaceMesh patch = work.cut();
+  if (o.minAngle > 0) repairAngles(patch, repair, shape, &repairing);
+  return work.putBack(patch, &log);
 }
 
 void checkRegion(const SurfaceMesh& m, const std::vector<char>& region) {
   if (!region.empty() && coversNone(m, region)) throw InputError("the face selection is empty");
-  // Work on a selection is not ready: remeshed regions can cross the faces around them.
-  if (!coversAll(m, region))
-    throw ParamError("refining or coarsening a face selection is not available yet; select the whole surface");
+  if (!region.empty() && region.size() > m.n_faces())
+    for (std::size_t i = m.n_faces(); i < region.size(); ++i)
+      if (region[i])
+        throw InputError("the face selection names face " + std::to_string(i) + ", which the surface does not have");
 }
 
 }  // namespace
 
-SurfaceMesh refineSurface(const SurfaceMesh& input, const RefineOptions& o, const Progress& progress, ResampleReport* report) {
+SurfaceMesh refineSurface(const SurfaceMesh& input, const RefineOptions& options, const Progress& progress,
+                          ResampleReport* report) {
   ResampleReport local;
   ResampleReport& rep = report ? *report : local;
   SurfaceMesh mesh = withoutInputRecords(input);
-  checkRegion(mesh, o.region);
+  checkRegion(mesh, options.region);
+  RefineOptions o = options;
+  if (!o.region.empty()) o.region.resize(mesh.n_faces(), 0);
   rep.facesBefore = mesh.n_faces();
   rep.minAngleBefore = minAngleOf(mesh);
+  const RemeshBounds bounds{o.iterations, o.minAngle, o.maxAngle, o.featureAngle};
   if (o.method == RefineOptions::Method::Loop) {
-    if (!coversAll(mesh, o.region))
-      throw ParamError("Loop subdivision works on the whole surface; use method=isotropic to refine a selection");
-    OpenMesh::Subdivider::Uniform::LoopT<SurfaceMesh, double> loop;
-    loop.attach(mesh);
-    for (int level = 0; level < o.levels; ++level) {
-      progress.throwIfCancelled();
-      progress.report(std::size_t(level), std::size_t(o.levels), "Loop subdivision");
-      loop(1);
+    if (o.levels < 1) throw ParamError("Loop subdivision needs at least one level");
+    if (!coversAll(mesh, o.region)) {
+      mesh = loopRegion(mesh, o.region, o.levels, bounds, progress, rep.log);
+    } else {
+      OpenMesh::Subdivider::Uniform::LoopT<SurfaceMesh, double> loop;
+      loop.attach(mesh);
+      for (int level = 0; level < o.levels; ++level) {
+        progress.throwIfCancelled();
+        progress.report(std::size_t(level), std::size_t(o.levels), "Loop subdivision");
+        loop(1);
+      }
+      loop.detach();
+      mesh.garbage_collection();
     }
-    loop.detach();
-    mesh.garbage_collection();
   } else {
     if (!(o.targetEdge > 0)) throw ParamError("target_edge must be above 0 for isotropic refinement");
-    mesh = remeshRegion(std::move(mesh), o.region, o.targetEdge, o.iterations, o.minAngle, o.maxAngle, o.featureAngle, progress);
+    mesh = remeshRegion(std::move(mesh), o.region, o.targetEdge, bounds, progress, rep.log);
   }
   rep.facesAfter = mesh.n_faces();
   rep.minAngleAfter = minAngleOf(mesh);
   return mesh;
 }
 
-SurfaceMesh coarsenSurface(const SurfaceMesh& input, const CoarsenOptions& o, const Progress& progress, ResampleReport* report) {
+SurfaceMesh coarsenSurface(const SurfaceMesh& input, const CoarsenOptions& options, const Progress& progress,
+                           ResampleReport* report) {
   ResampleReport local;
   ResampleReport& rep = report ? *report : local;
   SurfaceMesh mesh = withoutInputRecords(input);
-  checkRegion(mesh, o.region);
+  checkRegion(mesh, options.region);
+  CoarsenOptions o = options;
+  if (!o.region.empty()) o.region.resize(mesh.n_faces(), 0);
   rep.facesBefore = mesh.n_faces();
   rep.minAngleBefore = minAngleOf(mesh);
   if (o.targetFaces >= mesh.n_faces()) {
@@ -311,31 +739,30 @@ SurfaceMesh coarsenSurface(const SurfaceMesh& input, const CoarsenOptions& o, co
     rep.minAngleAfter = rep.minAngleBefore;
     return mesh;
   }
+  const bool whole = coversAll(mesh, o.region);
+  const std::size_t outside = whole ? 0 : mesh.n_faces() - countOf(o.region);
+  if (o.targetFaces && o.targetFaces <= outside)
+    throw ParamError("target_faces " + std::to_string(o.targetFaces) + " is not above the " + std::to_string(outside) +
+                     " faces outside the selection (it counts the whole surface)");
   if (o.method == CoarsenOptions::Method::Isotropic) {
     double target = o.targetEdge;
     if (o.targetFaces) {
       // Faces of the region wanted, and the edge length that gives them (equilateral triangles).
       double area = 0;
-      std::size_t outside = 0;
-      for (FH f : mesh.faces()) {
-        if (o.region.empty() || o.region[f.idx()]) area += mesh.calc_face_area(f);
-        else ++outside;
-      }
-      if (o.targetFaces <= outside)
-        throw ParamError("target_faces " + std::to_string(o.targetFaces) + " is not above the " + std::to_string(outside) +
-                         " faces outside the selection");
+      for (FH f : mesh.faces())
+        if (whole || o.region[f.idx()]) area += mesh.calc_face_area(f);
       target = std::sqrt(4.0 * area / (std::sqrt(3.0) * double(o.targetFaces - outside)));
     }
     if (!(target > 0)) throw ParamError("isotropic coarsening needs target_faces or target_edge");
-    mesh = remeshRegion(std::move(mesh), o.region, target, 6, o.minAngle, std::max(120.0, 180.0 - 2.0 * o.minAngle),
-                        o.featureAngle, progress);
+    const RemeshBounds bounds{6, o.minAngle, std::max(120.0, 180.0 - 2.0 * o.minAngle), o.featureAngle};
+    mesh = remeshRegion(std::move(mesh), o.region, target, bounds, progress, rep.log);
   } else {
     const TriangleArrays reference = toArrays(mesh, false);
     const TriangleBvh tree(reference.points, reference.triangles);
-    mesh = decimate(std::move(mesh), o, reference, tree, progress);
+    mesh = decimate(std::move(mesh), o, reference, tree, progress, rep.log);
     if (o.targetFaces && mesh.n_faces() > o.targetFaces * 11 / 10)
       rep.log.push_back("stopped at " + std::to_string(mesh.n_faces()) + " faces: further collapses would break the "
-                        "error, normal, aspect or angle bounds");
+                        "error, normal, aspect, angle" + std::string(whole ? "" : " or grading") + " bounds");
   }
   rep.facesAfter = mesh.n_faces();
   rep.minAngleAfter = minAngleOf(mesh);

@@ -1,9 +1,18 @@
 #pragma once
 // Refining and coarsening surfaces: isotropic remeshing to a target edge length (projected onto
 // the input), Loop subdivision, and quality-constrained decimation with OpenMesh's Decimater
-// (quadric error, normal deviation, aspect ratio, a Hausdorff bound and a minimum angle). On a
-// face region only that region changes; its border stays and the edge length blends from the
-// border's into the target.
+// (quadric error, normal deviation, aspect ratio, a Hausdorff bound and a minimum angle).
+//
+// On a face region only that region changes: the faces around stay exactly as they were, the
+// region's border vertices and edges stay, and the triangles grade from the border's size into
+// the new one (isotropic: the sizing blends from the border's edge length to the target over
+// about two of the longer; Loop: the region is subdivided with its border kept, then graded the
+// same way on the subdivided surface; decimation: a collapse may make no edge longer than the
+// nearest border edge plus half its distance from the border). The reworked region stays on the
+// input surface (Loop: on the subdivided one) and is angle-repaired to the same bounds as a whole
+// surface (Loop too; a selected face alone at a border vertex, split, halves its angle there),
+// never gets an edge the rest already has, and is checked not to cross itself or the faces
+// around it (StageFailure when it would).
 
 #include <bimesh/core/Progress.h>
 #include <bimesh/mesh/SurfaceMesh.h>
@@ -33,7 +42,7 @@ struct CoarsenOptions {
   double maxNormalDeviation = 45.0;  // degrees a face normal may turn over all collapses into it
   double maxAspectRatio = 5.0;  // Decimate: longest edge over its height no collapse makes a face exceed
   double featureAngle = 180.0;  // Isotropic: creases kept; Decimate: crease edges only collapse along
-  std::vector<char> region;
+  std::vector<char> region;     // faces to work on, by index; empty: all (targetFaces counts the whole surface)
 };
 
 struct ResampleReport {
