@@ -447,10 +447,6 @@
         <translation>Oberfläche verfeinern</translation>
     </message>
     <message>
-        <source>Makes the triangles smaller: isotropic remeshing to a target edge length (split, collapse, flip, tangential relaxation, projection onto the input; then angle repair), or Loop subdivision of the whole surface. Works on the whole surface (a face selection is not supported yet).</source>
-        <translation>Verkleinert die Dreiecke: isotrope Neuvernetzung auf eine Ziel-Kantenlänge (Teilen, Kollabieren, Flippen, tangentiale Relaxation, Projektion auf die Eingabe; danach Winkelreparatur) oder Loop-Unterteilung der ganzen Oberfläche. Arbeitet auf der ganzen Oberfläche (eine Flächenauswahl wird noch nicht unterstützt).</translation>
-    </message>
-    <message>
         <source>The surface to refine</source>
         <translation>Die zu verfeinernde Oberfläche</translation>
     </message>
@@ -491,10 +487,6 @@
         <translation>Loop: wie oft unterteilt wird</translation>
     </message>
     <message>
-        <source>Isotropic: the angle repair after remeshing aims at this; 0: no repair</source>
-        <translation>Isotrop: die Winkelreparatur nach der Neuvernetzung zielt darauf; 0: keine Reparatur</translation>
-    </message>
-    <message>
         <source>Feature angle</source>
         <translation>Merkmalswinkel</translation>
     </message>
@@ -509,10 +501,6 @@
     <message>
         <source>Coarsen surface</source>
         <translation>Oberfläche vergröbern</translation>
-    </message>
-    <message>
-        <source>Makes the triangles larger: quality-constrained decimation (OpenMesh&apos;s Decimater: quadric error order, bounds on the normal deviation, the aspect ratio, the distance to the input and the smallest angle, then angle repair on the input&apos;s surface), or isotropic remeshing to a longer edge. Down to a face count, or as far as the bounds allow. Works on the whole surface (a face selection is not supported yet).</source>
-        <translation>Vergrößert die Dreiecke: qualitätsbeschränkte Dezimierung (der Decimater von OpenMesh: Reihenfolge nach Quadrikfehler, Schranken für die Normalenabweichung, das Seitenverhältnis, den Abstand zur Eingabe und den kleinsten Winkel, danach Winkelreparatur auf der Oberfläche der Eingabe) oder isotrope Neuvernetzung auf eine längere Kante. Bis zu einer Flächenanzahl oder so weit die Schranken es zulassen. Arbeitet auf der ganzen Oberfläche (eine Flächenauswahl wird noch nicht unterstützt).</translation>
     </message>
     <message>
         <source>The surface to coarsen</source>
@@ -533,10 +521,6 @@
     <message>
         <source>Target faces</source>
         <translation>Ziel-Flächenanzahl</translation>
-    </message>
-    <message>
-        <source>Faces wanted in the result; 0: decimate as far as the bounds allow, or remesh to the target edge length</source>
-        <translation>Gewünschte Flächen im Ergebnis; 0: so weit dezimieren, wie die Schranken es zulassen, oder auf die Ziel-Kantenlänge neu vernetzen</translation>
     </message>
     <message>
         <source>Isotropic without a face count: the edge length wanted</source>
@@ -657,6 +641,30 @@
     <message>
         <source>Move the smoothed vertices along their normals afterwards until the enclosed volume is what it was</source>
         <translation>Die geglätteten Knoten danach entlang ihrer Normalen verschieben, bis das eingeschlossene Volumen wieder das alte ist</translation>
+    </message>
+    <message>
+        <source>Makes the triangles smaller: isotropic remeshing to a target edge length (split, collapse, flip, tangential relaxation, projection onto the input; then angle repair), or Loop subdivision. On the whole surface or on a face selection: then only the selected faces change, their border stays so they fit the faces around, and the triangles grade from the border&apos;s size into the new one.</source>
+        <translation>Verkleinert die Dreiecke: isotrope Neuvernetzung auf eine Ziel-Kantenlänge (Teilen, Kollabieren, Flippen, tangentiale Relaxation, Projektion auf die Eingabe; danach Winkelreparatur) oder Loop-Unterteilung. Auf der ganzen Oberfläche oder auf einer Flächenauswahl: dann ändern sich nur die ausgewählten Flächen, ihr Rand bleibt, sodass sie zu den Flächen ringsum passen, und die Dreiecke gehen allmählich von der Größe des Randes in die neue über.</translation>
+    </message>
+    <message>
+        <source>The region to refine; none: the whole surface</source>
+        <translation>Der zu verfeinernde Bereich; keiner: die ganze Oberfläche</translation>
+    </message>
+    <message>
+        <source>Isotropic, and Loop on a selection: the angle repair after remeshing aims at this; 0: no repair</source>
+        <translation>Isotrop, und Loop auf einer Auswahl: die Winkelreparatur nach der Neuvernetzung zielt darauf; 0: keine Reparatur</translation>
+    </message>
+    <message>
+        <source>Makes the triangles larger: quality-constrained decimation (OpenMesh&apos;s Decimater: quadric error order, bounds on the normal deviation, the aspect ratio, the distance to the input and the smallest angle, then angle repair on the input&apos;s surface), or isotropic remeshing to a longer edge. Down to a face count, or as far as the bounds allow. On the whole surface or on a face selection: then only the selected faces change, their border stays so they fit the faces around, and the triangles grow gradually from the border&apos;s size.</source>
+        <translation>Vergrößert die Dreiecke: qualitätsbeschränkte Dezimierung (der Decimater von OpenMesh: Reihenfolge nach Quadrikfehler, Schranken für die Normalenabweichung, das Seitenverhältnis, den Abstand zur Eingabe und den kleinsten Winkel, danach Winkelreparatur auf der Oberfläche der Eingabe) oder isotrope Neuvernetzung auf eine längere Kante. Bis zu einer Flächenanzahl oder so weit die Schranken es zulassen. Auf der ganzen Oberfläche oder auf einer Flächenauswahl: dann ändern sich nur die ausgewählten Flächen, ihr Rand bleibt, sodass sie zu den Flächen ringsum passen, und die Dreiecke wachsen allmählich von der Größe des Randes an.</translation>
+    </message>
+    <message>
+        <source>The region to coarsen; none: the whole surface</source>
+        <translation>Der zu vergröbernde Bereich; keiner: die ganze Oberfläche</translation>
+    </message>
+    <message>
+        <source>Faces wanted in the result (the whole surface, with a selection too); 0: decimate as far as the bounds allow, or remesh to the target edge length</source>
+        <translation>Gewünschte Flächen im Ergebnis (die ganze Oberfläche, auch mit einer Auswahl); 0: so weit dezimieren, wie die Schranken es zulassen, oder auf die Ziel-Kantenlänge neu vernetzen</translation>
     </message>
 </context>
 <context>
