@@ -23,6 +23,8 @@
 #include <QTimer>
 #include <QProcess>
 #include <QProgressBar>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QPushButton>
 #include <QSettings>
 #include <QStandardPaths>
@@ -419,7 +421,9 @@ int guide(MainWindow& w, Studio& studio, const QString& work, const QString& exa
   Run mapRemeshed = runFromPanel(w, studio, "surface.remesh", iso.result, {{QStringLiteral("resolution"), std::int64_t(64)}});
   if (!mapRemeshed.result) return 1;
   describe(studio, mapRemeshed.result);
-  Run mapTets = runFromPanel(w, studio, "tet.generate", mapRemeshed.result, {{QStringLiteral("domain"), std::string("inside")}});
+  // Depth 7: at the automatic 6 the thin membrane's boundary gets a pinched edge (see the guide).
+  Run mapTets = runFromPanel(w, studio, "tet.generate", mapRemeshed.result,
+                             {{QStringLiteral("domain"), std::string("inside")}, {QStringLiteral("max_depth"), std::int64_t(7)}});
   if (!mapTets.result) return 1;
   describe(studio, mapTets.result);
   showOnly(doc, {mapTets.result});
@@ -428,6 +432,8 @@ int guide(MainWindow& w, Studio& studio, const QString& work, const QString& exa
   cutAndLookAtIt(w, 1, 0.5);  // the map's membrane is a sheet across Y: cut it along its middle
   raise(w, "qualityDock");
   waitUntil([&] { return !w.qualityDock()->bars().empty(); }, 120000, "the dihedral histogram");
+  for (QScrollArea* facts : w.qualityDock()->findChildren<QScrollArea*>())  // down to "Boundary"
+    facts->verticalScrollBar()->setValue(facts->verticalScrollBar()->maximum());
   settle(w);
   shot("map-2-tets-cut.png");
   uncut(w);
@@ -450,7 +456,8 @@ int guide(MainWindow& w, Studio& studio, const QString& work, const QString& exa
   if (!sesRemeshed.result) return 1;
   describe(studio, sesRemeshed.result);
   Run sesTets = runFromPanel(w, studio, "tet.generate", sesRemeshed.result,
-                             {{QStringLiteral("domain"), std::string("outside")}, {QStringLiteral("outer"), std::string("sphere")}});
+                             {{QStringLiteral("domain"), std::string("outside")}, {QStringLiteral("outer"), std::string("sphere")},
+                              {QStringLiteral("max_depth"), std::int64_t(0)}});  // automatic again after the map's 7
   if (!sesTets.result) return 1;
   describe(studio, sesTets.result);
   showOnly(doc, {ses.result, sesTets.result});
