@@ -40,7 +40,8 @@ inline constexpr const char* kOriginProperty = "v:bimesh_origin";
 SurfaceMesh extractPatch(const SurfaceMesh& mesh, const std::vector<char>& faceMask);
 
 // The faces of `mesh` minus `removed`, plus the faces of every patch (vertices with an origin
-// become that surface vertex, the others new vertices), as a new mesh without input records;
+// become that surface vertex, where the surface has it: a patch vertex that moves must have its
+// origin cleared; the others new vertices), as a new mesh without input records;
 // vertices left without faces are dropped. Where the result would not be a manifold, the
 // vertices in the way are kept apart; `splitVertices` counts them (0 when every patch fits).
 SurfaceMesh replaceFaces(const SurfaceMesh& mesh, const std::vector<char>& removed,
