@@ -788,6 +788,49 @@
             <numerusform>[%n Werte]</numerusform>
         </translation>
     </message>
+    <message numerus="yes">
+        <source>closed, manifold, %n part(s)</source>
+        <translation>
+            <numerusform>geschlossen, mannigfaltig, %n Komponente</numerusform>
+            <numerusform>geschlossen, mannigfaltig, %n Komponenten</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n border edge(s)</source>
+        <translation>
+            <numerusform>%n Randkante</numerusform>
+            <numerusform>%n Randkanten</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n non-manifold edge(s)</source>
+        <translation>
+            <numerusform>%n nicht mannigfaltige Kante</numerusform>
+            <numerusform>%n nicht mannigfaltige Kanten</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n non-manifold vertex(es)</source>
+        <translation>
+            <numerusform>%n nicht mannigfaltiger Knoten</numerusform>
+            <numerusform>%n nicht mannigfaltige Knoten</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n part(s)</source>
+        <translation>
+            <numerusform>%n Komponente</numerusform>
+            <numerusform>%n Komponenten</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>NOT watertight: %1</source>
+        <translation>NICHT dicht: %1</translation>
+    </message>
+    <message>
+        <source>Boundary</source>
+        <translation>Rand</translation>
+    </message>
 </context>
 <context>
     <name>bimesh::studio::CrossSectionDock</name>
@@ -866,6 +909,14 @@
     <message>
         <source>offset %1 along (%2, %3, %4)</source>
         <translation>Versatz %1 entlang (%2, %3, %4)</translation>
+    </message>
+    <message>
+        <source>Look at the cut face</source>
+        <translation>Auf die Schnittfläche blicken</translation>
+    </message>
+    <message>
+        <source>Turn the camera to look straight along the plane&apos;s normal at the cut (and cut, if not yet)</source>
+        <translation>Die Kamera entlang der Normalen der Ebene gerade auf den Schnitt richten (und schneiden, falls noch nicht geschehen)</translation>
     </message>
 </context>
 <context>
