@@ -267,7 +267,8 @@ void StagePanel::setCurrentModel(ModelId id) {
   if (!userChose_ && m && m->data.kind() != DataKind::Selection) {
     const Provenance& provenance = studio_.document().provenance();
     const DataNode* node = provenance.node(m->node);
-    const std::string madeBy = node && node->kind == DataNode::Kind::Stage ? provenance.runs().at(std::size_t(node->run)).stage : std::string();
+    const std::string madeBy =
+        node && node->kind == DataNode::Kind::Stage ? provenance.runs().at(std::size_t(node->run)).stage : std::string();
     if (StagePtr next = stageFor(studio_.registry(), m->data.kind(), madeBy); next && next != stage) {
       setStage(QString::fromStdString(next->info().id));
       userChose_ = false;
