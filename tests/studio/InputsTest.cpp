@@ -103,7 +103,7 @@ private slots:
     QCOMPARE(doc.model(surface)->source, input);
     QVERIFY(!doc.model(input)->visible || kind == QLatin1String("map"));  // the atoms give way to their surface
     QCOMPARE(w.modelsDock()->currentModel(), surface);
-    QVERIFY(!w.qualityDock()->bars().empty());
+    QVERIFY(QTest::qWaitFor([&] { return !w.qualityDock()->bars().empty(); }, 30000));  // measured in the background
     const auto surfaceMesh = doc.model(surface)->data.get<SurfaceMesh>();
     QVERIFY(surfaceMesh->n_faces() > 100);
 
@@ -118,7 +118,7 @@ private slots:
     QVERIFY2(tets, qPrintable(error));
     QCOMPARE(doc.model(tets)->data.kind(), DataKind::TetMesh);
     QVERIFY(doc.model(tets)->data.get<TetMesh>()->tets.size() > 100);
-    QVERIFY(!w.qualityDock()->bars().empty());
+    QVERIFY(QTest::qWaitFor([&] { return !w.qualityDock()->bars().empty(); }, 30000));  // measured in the background
 
     // Back on the input: its docks show it without angles, and nothing breaks.
     w.modelsDock()->setCurrentModel(input);
