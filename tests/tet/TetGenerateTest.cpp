@@ -6,6 +6,7 @@
 #include "../support/TiledSurfaces.h"
 
 #include <bimesh/geometry/SurfaceDistance.h>
+#include <bimesh/image/Isosurface.h>
 #include <bimesh/io/MeshIO.h>
 #include <bimesh/mesh/MeshConvert.h>
 #include <bimesh/quality/Quality.h>
@@ -239,6 +240,38 @@ TEST(TetGenerate, TiledEmSurfacesRawAndRemeshed) {
   expectValid(fromRemeshed.mesh, "remeshed tiled tube");
   const SurfaceQuality in = analyzeSurface(raw.points, raw.triangles);
   EXPECT_NEAR(totalVolume(fromRaw.mesh) / in.volume, 1.0, 0.01);
+}
+
+TEST(TetGenerate, AThinSheetThatPinchesTheBoundaryGetsAFinerOctree) {
+  // The membrane of the EMDB sub-tomogram average EMD-3197, iso-surfaced and remeshed as the user
+  // guide does: at the automatic depth (6) its boundary met itself along an edge.
+  const auto data = test::sharedData();
+  if (data.empty()) GTEST_SKIP() << "shared/data is not present";
+  const ReadResult read = readFile(data / "volume" / "EMD-3197.map");
+  const auto map = read.data.get<ImageVolume>();
+  ASSERT_TRUE(map);
+  ProgressSink sink;
+  IsosurfaceOptions io;
+  io.largestComponent = true;
+  const IsosurfaceResult iso = extractIsosurface(*map, io, Progress(sink));
+  RemeshOptions ro;
+  ro.resolution = 64;
+  const SurfaceMesh surface = remeshSurface(*iso.mesh, ro, Progress(sink)).mesh;
+  const TetGenerateResult r = generateTets(surface, {}, Progress(sink));
+  const SurfaceMesh boundary = tetFacesAsSurface(r.mesh, kMarkerStructureSurface);
+  const SurfaceQuality q = analyzeSurface(boundary);
+  EXPECT_TRUE(q.closed);
+  EXPECT_TRUE(q.manifold);
+  EXPECT_EQ(r.metrics.number("octree.depth"), 7.0);
+  ASSERT_FALSE(r.log.empty());
+  EXPECT_NE(r.log.front().find("pinched at octree depth 6"), std::string::npos) << r.log.front();
+  // With the depth given, it is the user's: the mesh comes with a warning instead.
+  TetGenerateOptions fixed;
+  fixed.maxDepth = 6;
+  fixed.measure = false;
+  const TetGenerateResult atSix = generateTets(surface, fixed, Progress(sink));
+  ASSERT_FALSE(atSix.log.empty());
+  EXPECT_NE(atSix.log.back().find("warning: the structure's boundary is not a closed manifold"), std::string::npos);
 }
 
 TEST(TetGenerate, IsDeterministicAndCancellable) {

@@ -223,7 +223,12 @@ SmoothingReport smoothSurfaceVertices(TetMesh& mesh, const std::vector<char>& on
 
 }  // namespace
 
-TetGenerateResult generateTets(const SurfaceMesh& input, const TetGenerateOptions& o, const Progress& progress) {
+namespace {
+
+// One run at the options' depth (0: from the surface); `boundaryManifold` tells whether the
+// structure's boundary came out closed and manifold.
+TetGenerateResult generateOnce(const SurfaceMesh& input, const TetGenerateOptions& o, const Progress& progress,
+                               bool& boundaryManifold) {
   using Domain = TetGenerateOptions::Domain;
   TetGenerateResult result;
   Metrics& metrics = result.metrics;
@@ -372,7 +377,9 @@ TetGenerateResult generateTets(const SurfaceMesh& input, const TetGenerateOption
   addTetMetrics(metrics, analyzeTets(mesh), true);
   const SurfaceMesh boundary = tetFacesAsSurface(mesh, kMarkerStructureSurface);
   const TriangleArrays boundaryArrays = toArrays(boundary, false);
-  addSurfaceMetrics(metrics, analyzeSurface(boundaryArrays.points, boundaryArrays.triangles), true);
+  const SurfaceQuality boundaryQuality = analyzeSurface(boundaryArrays.points, boundaryArrays.triangles);
+  boundaryManifold = boundaryQuality.closed && boundaryQuality.manifold;
+  addSurfaceMetrics(metrics, boundaryQuality, true);
   if (o.measure) {
     const SurfaceDistanceResult d = surfaceDistance(boundaryArrays, surface, 50000, 1);
     metrics.set("hausdorff", d.hausdorff);
@@ -386,6 +393,32 @@ TetGenerateResult generateTets(const SurfaceMesh& input, const TetGenerateOption
   }
   timer.lap("measure");
   result.mesh = std::move(mesh);
+  return result;
+}
+
+}  // namespace
+
+TetGenerateResult generateTets(const SurfaceMesh& input, const TetGenerateOptions& o, const Progress& progress) {
+  bool manifold = false;
+  TetGenerateResult result = generateOnce(input, o, progress, manifold);
+  // Where the structure is thinner than a cell, its boundary can pinch: two parts meeting at an
+  // edge or a vertex. With the depth chosen here, a finer octree (up to the automatic maximum)
+  // resolves it; with a depth the user gave, the log says so.
+  int depth = int(result.metrics.number("octree.depth"));
+  while (!manifold && o.maxDepth <= 0 && depth < 8) {
+    progress.throwIfCancelled();
+    TetGenerateOptions finer = o;
+    finer.maxDepth = depth + 1;
+    result.log.push_back("the boundary pinched at octree depth " + std::to_string(depth) +
+                         " (the structure is thinner than a cell somewhere); depth " + std::to_string(depth + 1) + " used");
+    std::vector<std::string> log = std::move(result.log);
+    result = generateOnce(input, finer, progress, manifold);
+    result.log.insert(result.log.begin(), log.begin(), log.end());
+    depth = finer.maxDepth;
+  }
+  if (!manifold)
+    result.log.push_back("warning: the structure's boundary is not a closed manifold (it pinches where the structure is "
+                         "thinner than a cell of depth " + std::to_string(depth) + "); a larger max_depth resolves it");
   return result;
 }
 
