@@ -159,6 +159,15 @@ TEST(Isosurface, DefaultLevelIsTheHeaderContourElseOtsu) {
   forced.otsu = true;
   EXPECT_DOUBLE_EQ(extract(im, forced).level, otsu);
   EXPECT_THROW(extract(im, atLevel(20)), StageFailure);
+  // Smoothing lowers the ball's peak below a header contour meant for the original values: the
+  // automatic level is then Otsu's of the smoothed map, and a surface results.
+  ImageVolume dot = makeImage({24, 24, 24}, [](const Vec3& p) { return (p - Vec3(12, 12, 12)).norm() < 2.5 ? 9.0f : 1.0f; });
+  dot.recommendedLevel = 8.5;
+  IsosurfaceOptions smoothed;
+  smoothed.sigma = Vec3::Constant(2.0);
+  const IsosurfaceResult r = extract(dot, smoothed);
+  EXPECT_LT(r.level, 8.5);
+  EXPECT_GT(check(*r.mesh).volume, 0.0);
 }
 
 TEST(Isosurface, LargestComponentAndCavities) {

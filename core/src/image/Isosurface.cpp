@@ -448,12 +448,16 @@ IsosurfaceResult extractIsosurface(const ImageVolume& image, const IsosurfaceOpt
   } else if (o.level) {
     level = *o.level;
     levelSource = "given";
-  } else if (image.recommendedLevel && !o.otsu) {
+  } else if (image.recommendedLevel && !o.otsu && !smoothing && o.downsample == 1) {
     level = *image.recommendedLevel;
     levelSource = "the header's recommended contour";
   } else {
     level = otsu(f, range);
-    levelSource = "Otsu's threshold";
+    // The header's contour belongs to the map's own values, which smoothing and averaging change
+    // (a smoothed map's peaks can stay below it).
+    levelSource = image.recommendedLevel && !o.otsu ? "Otsu's threshold of the smoothed or downsampled map; the header's "
+                                                      "contour belongs to the original values"
+                                                    : "Otsu's threshold";
   }
   result.level = level;
   metrics.set("level", level);
