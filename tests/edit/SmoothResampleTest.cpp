@@ -6,6 +6,7 @@
 #include <bimesh/edit/Resample.h>
 #include <bimesh/edit/Smooth.h>
 
+#include <iostream>
 #include <random>
 #include <set>
 
@@ -119,10 +120,34 @@ TEST(Coarsen, DecimateToATenthWithinHalfAPercent) {
   ASSERT_TRUE(q.genus);
   EXPECT_EQ(*q.genus, 1);
   EXPECT_LE(q.triangles, 11000u);
+  EXPECT_TRUE(rep.boundsHeld);
   // The bound is 20°: what the decimation leaves below it, the angle repair lifts, within the
   // error bound.
   EXPECT_GE(q.minAngle, 20.0);
   EXPECT_LE(test::relativeHausdorff(torus, m), 0.005);
+}
+
+TEST(Coarsen, DecimatingTheBunnyFarKeepsBothBounds) {
+  // The whole bunny (11,764 faces) asked down to 1,200 with max_error 0.5% of the diagonal and
+  // 20°: the angle repair after the decimation used to move the result 1.47% off the input and
+  // leave 18.5°. Now both bounds hold, measured both ways, and the decimation stops above the
+  // count where it cannot reach it within them.
+  BIMESH_SHARED_SURFACE(bunny, "surface-geom/pmp_bunny_adaptive.off");
+  CoarsenOptions o;
+  o.targetFaces = 1200;
+  o.maxError = 0.005 * bunny->bounds().diagonal();
+  o.minAngle = 20;
+  ResampleReport rep;
+  const SurfaceMesh m = coarsenSurface(*bunny, o, test::quietProgress(), &rep);
+  for (const std::string& line : rep.log) std::cout << line << "\n";
+  const SurfaceQuality q = test::expectValid(m, true);
+  EXPECT_TRUE(rep.boundsHeld);
+  EXPECT_TRUE(rep.warnings.empty());
+  EXPECT_LE(q.triangles, 3000u);  // far down from 11,764, if not to the count
+  EXPECT_GE(q.triangles, 1200u);
+  EXPECT_GE(q.minAngle, 20.0 - 1e-9);
+  EXPECT_LE(test::relativeHausdorff(*bunny, m, 100000), 0.005);
+  EXPECT_LE(rep.hausdorff, o.maxError);
 }
 
 TEST(Coarsen, IsotropicToATenthKeepsTwentyDegrees) {

@@ -2,21 +2,23 @@
 #include <bimesh/edit/Resample.h>
 #include <bimesh/edit/SurfaceEditing.h>
 #include <bimesh/geometry/SelfIntersection.h>
+#include <bimesh/geometry/SurfaceDistance.h>
 #include <bimesh/geometry/TriangleBvh.h>
 #include <bimesh/quality/Quality.h>
 #include <bimesh/remesh/SurfaceImprove.h>
 
 #include <OpenMesh/Tools/Decimater/DecimaterT.hh>
 #include <OpenMesh/Tools/Decimater/ModAspectRatioT.hh>
-#include <OpenMesh/Tools/Decimater/ModHausdorffT.hh>
 #include <OpenMesh/Tools/Decimater/ModNormalDeviationT.hh>
 #include <OpenMesh/Tools/Decimater/ModQuadricT.hh>
 #include <OpenMesh/Tools/Subdivider/Uniform/LoopT.hh>
 
 #include <algorithm>
+#include <array>
 #include <climits>
 #include <cmath>
 #include <deque>
+#include <limits>
 #include <set>
 #include <unordered_map>
 
@@ -528,6 +530,133 @@ private:
   double bound_ = 20.0;
 };
 
+// The distance bound, both ways and through all collapses: every face keeps the input points
+// that project onto it (its centroid and edge midpoints at the start, then every vertex a
+// collapse removes, handed on to the nearest face of the new star), and a collapse is refused
+// when any of the points of the faces it changes would end farther than the tolerance from the
+// new faces, or when a new face's centroid or edge points would end farther from the input.
+// (OpenMesh's ModHausdorff checks the removed vertices only, one way.)
+template <class MeshT>
+class ModCoverT : public OpenMesh::Decimater::ModBaseT<MeshT> {
+public:
+  DECIMATING_MODULE(ModCoverT, MeshT, Cover);
+  explicit ModCoverT(MeshT& mesh) : Base(mesh, true), mesh_(Base::mesh()) { mesh_.add_property(points_); }
+  ~ModCoverT() override { mesh_.remove_property(points_); }
+  void setBound(const TriangleBvh* input, double tolerance) {
+    input_ = input;
+    tolerance_ = tolerance;
+  }
+
+  void initialize() override {
+    for (FH f : mesh_.faces()) {
+      auto& pts = mesh_.property(points_, f);
+      pts.clear();
+      Vec3 c = Vec3::Zero();
+      for (VH v : mesh_.fv_range(f)) c += mesh_.position(v);
+      pts.push_back(c / 3.0);
+    }
+    for (EH e : mesh_.edges()) {
+      const HH h = mesh_.halfedge_handle(e, 0);
+      FH f = mesh_.face_handle(h);
+      if (!f.is_valid()) f = mesh_.face_handle(mesh_.opposite_halfedge_handle(h));
+      const Vec3 a = mesh_.position(mesh_.from_vertex_handle(h)), b = mesh_.position(mesh_.to_vertex_handle(h));
+      mesh_.property(points_, f).push_back(0.5 * (a + b));
+    }
+  }
+
+  float collapse_priority(const CollapseInfo& ci) override {
+    const double tol2 = tolerance_ * tolerance_;
+    corners_.clear();
+    points_around_.clear();
+    const Vec3 p1 = SurfaceMesh::toVec(ci.p1);
+    for (FH f : mesh_.vf_range(ci.v0)) {
+      if (f == ci.fl || f == ci.fr) continue;
+      std::array<Vec3, 3> p;
+      int k = 0;
+      int moved = 0;
+      for (VH v : mesh_.fv_range(f)) {
+        if (v == ci.v0) moved = k;
+        p[k++] = v == ci.v0 ? p1 : mesh_.position(v);
+      }
+      std::rotate(p.begin(), p.begin() + moved, p.end());  // the moved corner first
+      corners_.push_back(p);
+    }
+    // A face's points are tried against the face itself, moved, first: most stay near it.
+    std::size_t own = 0;
+    for (FH f : mesh_.vf_range(ci.v0)) {
+      const bool kept = f != ci.fl && f != ci.fr;
+      for (const Vec3& q : mesh_.property(points_, f)) {
+        if (kept) {
+          const auto& p = corners_[own];
+          if ((closestPointOnTriangle(q, p[0], p[1], p[2]) - q).squaredNorm() <= tol2) continue;
+        }
+        if (nearestSquared(q) > tol2) return float(Base::ILLEGAL_COLLAPSE);
+      }
+      if (kept) ++own;
+    }
+    if (nearestSquared(SurfaceMesh::toVec(ci.p0)) > tol2) return float(Base::ILLEGAL_COLLAPSE);
+    if (input_)
+      for (const auto& p : corners_) {
+        const Vec3 c = (p[0] + p[1] + p[2]) / 3.0;
+        // p[0] is the moved corner; the edge opposite it does not change, and each edge to it
+        // is the first one of exactly one face of the star.
+        const std::array<Vec3, 3> checks{c, 0.5 * (p[0] + p[1]), 0.5 * (c + p[0])};
+        for (const Vec3& q : checks)
+          if (input_->closest(q, tol2).triangle < 0) return float(Base::ILLEGAL_COLLAPSE);
+      }
+    return float(Base::LEGAL_COLLAPSE);
+  }
+
+  void postprocess_collapse(const CollapseInfo& ci) override {
+    points_around_.clear();
+    std::vector<FH> faces;
+    for (FH f : mesh_.vf_range(ci.v1)) {
+      faces.push_back(f);
+      auto& pts = mesh_.property(points_, f);
+      points_around_.insert(points_around_.end(), pts.begin(), pts.end());
+      pts.clear();
+    }
+    for (FH f : {ci.fl, ci.fr})
+      if (f.is_valid()) {
+        auto& pts = mesh_.property(points_, f);
+        points_around_.insert(points_around_.end(), pts.begin(), pts.end());
+        pts.clear();
+      }
+    points_around_.push_back(SurfaceMesh::toVec(ci.p0));
+    if (faces.empty()) return;
+    corners_.clear();
+    for (FH f : faces) {
+      std::array<Vec3, 3> p;
+      int k = 0;
+      for (VH v : mesh_.fv_range(f)) p[k++] = mesh_.position(v);
+      corners_.push_back(p);
+    }
+    for (const Vec3& q : points_around_) {
+      double best = std::numeric_limits<double>::infinity();
+      std::size_t at = 0;
+      for (std::size_t i = 0; i < corners_.size(); ++i) {
+        const auto& p = corners_[i];
+        const double d = (closestPointOnTriangle(q, p[0], p[1], p[2]) - q).squaredNorm();
+        if (d < best) best = d, at = i;
+      }
+      mesh_.property(points_, faces[at]).push_back(q);
+    }
+  }
+
+private:
+  double nearestSquared(const Vec3& q) const {
+    double best = std::numeric_limits<double>::infinity();
+    for (const auto& p : corners_) best = std::min(best, (closestPointOnTriangle(q, p[0], p[1], p[2]) - q).squaredNorm());
+    return best;
+  }
+  MeshT& mesh_;
+  OpenMesh::FPropHandleT<std::vector<Vec3>> points_;
+  const TriangleBvh* input_ = nullptr;
+  double tolerance_ = 0;
+  std::vector<std::array<Vec3, 3>> corners_;
+  std::vector<Vec3> points_around_;
+};
+
 // Decimating a region: the edges a collapse makes may be no longer than the region's border
 // edge nearest to them plus a share of their distance from the border, so the triangles grow
 // gradually from the border's size instead of jumping to the decimated size next to it.
@@ -589,8 +718,9 @@ void markCreases(SurfaceMesh& m, double featureAngle) {
 // long as the nearest border edge plus this share of its distance from the border.
 constexpr double kRegionGrowth = 0.5;
 
-SurfaceMesh decimate(SurfaceMesh mesh, const CoarsenOptions& o, const TriangleArrays& reference,
-                     const TriangleBvh& inputTree, const Progress& progress, std::vector<std::string>& log) {
+SurfaceMesh decimateWithin(SurfaceMesh mesh, const CoarsenOptions& o, double tolerance, bool halveAngles,
+                           const TriangleArrays& reference, const TriangleBvh& inputTree, const Progress& progress,
+                           std::vector<std::string>& log) {
   const bool local = !coversAll(mesh, o.region);
   const TriangleArrays selectedBefore = local ? toArrays(extractPatch(mesh, o.region), false) : TriangleArrays();
   OpenMesh::FPropHandleT<bool> inRegion;
@@ -615,11 +745,6 @@ SurfaceMesh decimate(SurfaceMesh mesh, const CoarsenOptions& o, const TriangleAr
     OpenMesh::Decimater::ModAspectRatioT<SurfaceMesh>::Handle aspect;
     decimater.add(aspect);
     decimater.module(aspect).set_aspect_ratio(float(o.maxAspectRatio));
-    OpenMesh::Decimater::ModHausdorffT<SurfaceMesh>::Handle hausdorff;
-    if (o.maxError > 0) {
-      decimater.add(hausdorff);
-      decimater.module(hausdorff).set_tolerance(o.maxError);
-    }
     typename ModMinAngleT<SurfaceMesh>::Handle angles;
     if (angleBound > 0) {
       decimater.add(angles);
@@ -629,6 +754,11 @@ SurfaceMesh decimate(SurfaceMesh mesh, const CoarsenOptions& o, const TriangleAr
     if (local) {
       decimater.add(grading);
       decimater.module(grading).setBorder(&border, kRegionGrowth);
+    }
+    typename ModCoverT<SurfaceMesh>::Handle cover;  // last: the dearest check
+    if (tolerance > 0) {
+      decimater.add(cover);
+      decimater.module(cover).setBound(&inputTree, tolerance);
     }
     if (!decimater.initialize()) throw StageFailure("internal error: the decimater did not start");
     const std::size_t faces = target.n_faces();
@@ -643,7 +773,7 @@ SurfaceMesh decimate(SurfaceMesh mesh, const CoarsenOptions& o, const TriangleAr
   // On a regular, anisotropic grid every first collapse makes an angle below the bound, so the
   // angle module can refuse them all; then it allows half the bound, and the repair below lifts
   // the angles.
-  const bool mayRetry = o.minAngle > 0 && o.targetFaces > 0;
+  const bool mayRetry = halveAngles && o.minAngle > 0 && o.targetFaces > 0;
   const SurfaceMesh original = mayRetry ? mesh : SurfaceMesh();
   collapse(mesh, o.minAngle);
   if (mayRetry && mesh.n_faces() > o.targetFaces * 11 / 10) {
@@ -675,6 +805,75 @@ SurfaceMesh decimate(SurfaceMesh mesh, const CoarsenOptions& o, const TriangleAr
   SurfaceMesh patch = work.cut();
   if (o.minAngle > 0) repairAngles(patch, repair, shape, &repairing);
   return work.putBack(patch, &log);
+}
+
+// The two-sided Hausdorff distance as the stage measures it (surfaceDistance, 50,000 samples).
+double twoSidedDistance(const SurfaceMesh& m, const TriangleArrays& reference) {
+  return surfaceDistance(toArrays(m, false), reference, 50000, 1).hausdorff;
+}
+
+// Decimation that keeps its bounds: the result is measured against the input (two-sided
+// Hausdorff, smallest angle); when the angle repair or the samples between the tracked points
+// let it break a bound, it is done again with a tighter internal tolerance, then without the
+// halved angle bound of the second try (the bounds win over the face count). What still breaks
+// a bound after the last try is reported as a warning, never passed silently.
+SurfaceMesh decimate(const SurfaceMesh& mesh, const CoarsenOptions& o, const TriangleArrays& reference,
+                     const TriangleBvh& inputTree, const Progress& progress, ResampleReport& rep) {
+  const double angleWanted = o.minAngle > 0 ? std::min(o.minAngle, rep.minAngleBefore) : 0.0;
+  struct Attempt {
+    double share;  // of max_error, for the collapses' tolerance
+    bool halveAngles;
+  };
+  static constexpr Attempt attempts[] = {{0.9, true}, {0.9, false}, {0.7, false}, {0.5, false}};
+  constexpr int n = int(std::size(attempts));
+  SurfaceMesh best;
+  double bestError = 0, bestAngle = 0;
+  std::vector<std::string> bestLog;
+  bool have = false;
+  for (int k = 0; k < n; ++k) {
+    const double from = k == 0 ? 0.0 : 0.7 + 0.3 * (k - 1) / (n - 1), to = k == 0 ? 0.7 : 0.7 + 0.3 * k / (n - 1);
+    std::vector<std::string> log;
+    SurfaceMesh m = decimateWithin(mesh, o, attempts[k].share * o.maxError, attempts[k].halveAngles, reference,
+                                   inputTree, progress.subRange(from, to), log);
+    const double error = o.maxError > 0 ? twoSidedDistance(m, reference) : 0.0;
+    const double angle = minAngleOf(m);
+    const bool errorHeld = !(o.maxError > 0) || error <= o.maxError;
+    const bool angleHeld = angle >= angleWanted - 1e-9;
+    // Better: the error held rather than not, then the larger angle, then the smaller error.
+    const bool bestHeld = have && (!(o.maxError > 0) || bestError <= o.maxError);
+    const bool better = !have || (errorHeld != bestHeld ? errorHeld
+                                                        : (angle != bestAngle ? angle > bestAngle : error < bestError));
+    if (k > 0)
+      rep.log.push_back("try " + std::to_string(k + 1) + " (tolerance " + std::to_string(attempts[k].share) +
+                        " of max_error" + (attempts[k].halveAngles ? "" : ", full angle bound") + "): " +
+                        std::to_string(m.n_faces()) + " faces, error " + std::to_string(error) + ", smallest angle " +
+                        std::to_string(angle) + "°");
+    if (better) {
+      best = std::move(m);
+      bestError = error;
+      bestAngle = angle;
+      bestLog = std::move(log);
+      have = true;
+    }
+    if (errorHeld && angleHeld) break;
+    if (k == 0)
+      rep.log.push_back("the first try broke a bound (" + std::to_string(best.n_faces()) + " faces, error " +
+                        std::to_string(error) + " of " + std::to_string(o.maxError) + ", smallest angle " +
+                        std::to_string(angle) + "° of " + std::to_string(angleWanted) + "°): trying again tighter");
+  }
+  rep.log.insert(rep.log.end(), bestLog.begin(), bestLog.end());
+  rep.hausdorff = o.maxError > 0 ? bestError : -1.0;
+  if (o.maxError > 0 && bestError > o.maxError) {
+    rep.boundsHeld = false;
+    rep.warnings.push_back("the result is " + std::to_string(bestError) + " from the input, more than max_error " +
+                           std::to_string(o.maxError));
+  }
+  if (bestAngle < angleWanted - 1e-9) {
+    rep.boundsHeld = false;
+    rep.warnings.push_back("the smallest angle is " + std::to_string(bestAngle) + "°, below min_angle " +
+                           std::to_string(angleWanted) + "°");
+  }
+  return best;
 }
 
 void checkRegion(const SurfaceMesh& m, const std::vector<char>& region) {
@@ -759,7 +958,7 @@ SurfaceMesh coarsenSurface(const SurfaceMesh& input, const CoarsenOptions& optio
   } else {
     const TriangleArrays reference = toArrays(mesh, false);
     const TriangleBvh tree(reference.points, reference.triangles);
-    mesh = decimate(std::move(mesh), o, reference, tree, progress, rep.log);
+    mesh = decimate(mesh, o, reference, tree, progress, rep);
     if (o.targetFaces && mesh.n_faces() > o.targetFaces * 11 / 10)
       rep.log.push_back("stopped at " + std::to_string(mesh.n_faces()) + " faces: further collapses would break the "
                         "error, normal, aspect, angle" + std::string(whole ? "" : " or grading") + " bounds");

@@ -49,6 +49,11 @@ struct ResampleReport {
   std::size_t facesBefore = 0, facesAfter = 0;
   double minAngleBefore = 0, minAngleAfter = 0;
   std::vector<std::string> log;
+  // Decimation: the two-sided Hausdorff distance to the input as measured at the end (-1: not
+  // measured), and whether max_error and min_angle held; when not, warnings say which and by how much.
+  double hausdorff = -1;
+  bool boundsHeld = true;
+  std::vector<std::string> warnings;
 };
 
 // Both return a manifold without input records (see inputRecordsNote); `region` faces must exist.
