@@ -531,10 +531,6 @@
         <translation>Größter Fehler</translation>
     </message>
     <message>
-        <source>No point of the input may end farther than this from the result (0.5% of the diagonal by default; 0: no bound)</source>
-        <translation>Kein Punkt der Eingabe darf weiter als dies vom Ergebnis entfernt liegen (standardmäßig 0.5% der Diagonale; 0: keine Schranke)</translation>
-    </message>
-    <message>
         <source>Smallest angle</source>
         <translation>Kleinster Winkel</translation>
     </message>
@@ -663,8 +659,12 @@
         <translation>Der zu vergröbernde Bereich; keiner: die ganze Oberfläche</translation>
     </message>
     <message>
-        <source>Faces wanted in the result (the whole surface, with a selection too); 0: decimate as far as the bounds allow, or remesh to the target edge length</source>
-        <translation>Gewünschte Flächen im Ergebnis (die ganze Oberfläche, auch mit einer Auswahl); 0: so weit dezimieren, wie die Schranken es zulassen, oder auf die Ziel-Kantenlänge neu vernetzen</translation>
+        <source>Faces wanted in the result (the whole surface, with a selection too); 0: decimate as far as the bounds allow, or remesh to the target edge length. Decimation stops above the count where going further would break the bounds: they win over the count</source>
+        <translation>Gewünschte Flächen im Ergebnis (die ganze Oberfläche, auch mit einer Auswahl); 0: so weit dezimieren, wie die Schranken es zulassen, oder auf die Ziel-Kantenlänge neu vernetzen. Die Dezimierung hört oberhalb der Anzahl auf, wo ein Weitergehen die Schranken verletzen würde: sie gehen der Anzahl vor</translation>
+    </message>
+    <message>
+        <source>No point of the input may end farther than this from the result, nor any point of the result from the input (0.5% of the diagonal by default; 0: no bound). Decimation measures it at the end, tries again tighter when it does not hold, and warns when it still does not</source>
+        <translation>Kein Punkt der Eingabe darf weiter als dies vom Ergebnis entfernt liegen, noch ein Punkt des Ergebnisses von der Eingabe (standardmäßig 0.5% der Diagonale; 0: keine Schranke). Die Dezimierung misst das am Ende, versucht es enger noch einmal, wenn es nicht eingehalten ist, und warnt, wenn es dann noch immer nicht eingehalten ist</translation>
     </message>
 </context>
 <context>

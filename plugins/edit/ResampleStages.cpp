@@ -15,6 +15,7 @@ void addResampleMetrics(StageOutput& out, const ResampleReport& rep) {
   out.metrics.set("min_angle_before", rep.minAngleBefore);
   out.metrics.set("min_angle_after", rep.minAngleAfter);
   for (const std::string& line : rep.log) out.info(line);
+  for (const std::string& line : rep.warnings) out.warn(line);
 }
 
 class RefineStage : public Stage {
@@ -128,14 +129,16 @@ public:
             .withHelp(QT_TRANSLATE_NOOP(
                 "bimesh.edit",
                 "Faces wanted in the result (the whole surface, with a selection too); 0: decimate as far as the "
-                "bounds allow, or remesh to the target edge length")),
+                "bounds allow, or remesh to the target edge length. Decimation stops above the count where "
+                "going further would break the bounds: they win over the count")),
         ParamSpec::length("target_edge", QT_TRANSLATE_NOOP("bimesh.edit", "Target edge length"), Length{0.0, false})
             .withHelp(QT_TRANSLATE_NOOP("bimesh.edit", "Isotropic without a face count: the edge length wanted")),
         ParamSpec::length("max_error", QT_TRANSLATE_NOOP("bimesh.edit", "Largest error"), Length{0.005, true})
             .withHelp(QT_TRANSLATE_NOOP(
                 "bimesh.edit",
-                "No point of the input may end farther than this from the result (0.5% of the diagonal by "
-                "default; 0: no bound)")),
+                "No point of the input may end farther than this from the result, nor any point of the result "
+                "from the input (0.5% of the diagonal by default; 0: no bound). Decimation measures it at the end, "
+                "tries again tighter when it does not hold, and warns when it still does not")),
         ParamSpec::real("min_angle", QT_TRANSLATE_NOOP("bimesh.edit", "Smallest angle"), 20.0, 0.0, 35.0)
             .withUnit("°")
             .withHelp(QT_TRANSLATE_NOOP(
@@ -180,6 +183,7 @@ public:
     SurfaceMesh result = coarsenSurface(*mesh, o, coarsening, &rep);
     StageOutput out;
     addResampleMetrics(out, rep);
+    if (o.method == CoarsenOptions::Method::Decimate) out.metrics.set("bounds_held", rep.boundsHeld);
     if (params.getBool("measure")) {
       progress.report(0.9, "measuring against the input");
       const TriangleArrays a = toArrays(result, false), b = toArrays(*mesh, false);
