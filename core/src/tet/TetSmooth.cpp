@@ -398,10 +398,10 @@ Vec3 closestOnTriangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& 
 }
 
 // Boundary triangles at or above this smallest angle may get worse down to it.
-constexpr double kBoundaryAngleFloor = 30.0;
+constexpr double kBoundaryAngleFloor = 25.0;
 // Two boundary faces whose normals differ by less than this may trade their shared edge (edge
 // removal on the boundary: the boundary hardly moves).
-constexpr double kBoundaryFlipAngle = 10.0;
+constexpr double kBoundaryFlipAngle = 20.0;
 
 class Smoother {
 public:
