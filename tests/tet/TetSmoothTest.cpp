@@ -40,6 +40,19 @@ TetSmoothResult smooth(const TetMesh& m, TetSmoothOptions o) {
   return smoothTets(m, o, Progress(sink));
 }
 
+// The improvement's targets (issue: min >= 25, max <= 130, 1st percentile >= 30) on a valid
+// mesh whose volume stayed within 0.1% of `before`'s.
+TetQuality expectImprovementTargets(const TetSmoothResult& r, const TetMesh& before) {
+  const TetQuality q = analyzeTets(r.mesh);
+  EXPECT_GE(q.minDihedral, 25.0);
+  EXPECT_LE(q.maxDihedral, 130.0);
+  EXPECT_GE(q.p01MinDihedral, 30.0);
+  EXPECT_EQ(q.inverted, 0u);
+  EXPECT_EQ(q.facesSharedByMoreThanTwo, 0u);
+  EXPECT_LE(std::abs(volume(r.mesh) / volume(before) - 1.0), 1e-3);
+  return q;
+}
+
 }  // namespace
 
 TEST(Odt, InnerPositionIsTheCentreOfASymmetricStarAndPullsAPerturbedOneBack) {
@@ -93,13 +106,7 @@ TEST(TetSmooth, ImprovementReachesTheTargetsOnAGeneratedMesh) {
   TetSmoothOptions o;
   o.improve = true;
   const TetSmoothResult r = smooth(m, o);
-  const TetQuality q = analyzeTets(r.mesh);
-  EXPECT_GE(q.minDihedral, 25.0);
-  EXPECT_LE(q.maxDihedral, 130.0);
-  EXPECT_GE(q.p01MinDihedral, 30.0);
-  EXPECT_EQ(q.inverted, 0u);
-  EXPECT_EQ(q.facesSharedByMoreThanTwo, 0u);
-  EXPECT_LE(std::abs(volume(r.mesh) / volume(m) - 1.0), 1e-3);
+  const TetQuality q = expectImprovementTargets(r, m);
   // Boundary 2-2 flips change boundary faces: the face list is still exactly the boundary, and
   // each marker keeps its number of faces.
   auto sortedFaces = [](std::vector<TetFace> faces) {
@@ -127,13 +134,7 @@ TEST(TetSmooth, TakesAndImprovesATetGenMesh) {
   const TetQuality before = analyzeTets(m);
   TetSmoothOptions o;
   o.improve = true;
-  const TetSmoothResult r = smooth(m, o);
-  const TetQuality after = analyzeTets(r.mesh);
-  EXPECT_EQ(after.inverted, 0u);
-  EXPECT_GE(after.minDihedral, 25.0);
-  EXPECT_LE(after.maxDihedral, 130.0);
-  EXPECT_GE(after.p01MinDihedral, 30.0);
-  EXPECT_LE(std::abs(volume(r.mesh) / volume(m) - 1.0), 1e-3);
+  const TetQuality after = expectImprovementTargets(smooth(m, o), m);
   std::cout << "TetGen -pq1.2 ball: [" << before.minDihedral << "°, " << before.maxDihedral << "°] -> [" << after.minDihedral
             << "°, " << after.maxDihedral << "°]\n";
 }
@@ -159,12 +160,7 @@ TEST(TetSmooth, TheTTubuleExampleImprovesWithOdtAloneAndMeetsTheTargetsWithImpro
   TetSmoothOptions o;
   o.improve = true;
   const TetSmoothResult r = smooth(m, o);
-  const TetQuality q = analyzeTets(r.mesh);
-  EXPECT_GE(q.minDihedral, 25.0);
-  EXPECT_LE(q.maxDihedral, 130.0);
-  EXPECT_GE(q.p01MinDihedral, 30.0);
-  EXPECT_EQ(q.inverted, 0u);
-  EXPECT_LE(std::abs(volume(r.mesh) / volume(m) - 1.0), 1e-3);
+  const TetQuality q = expectImprovementTargets(r, m);
   EXPECT_LE(r.metrics.number("boundary_hausdorff_relative"), 0.002);
   std::cout << "t-tubule example: [" << before.minDihedral << "°, " << before.maxDihedral << "°] -> ODT [" << odt.minDihedral
             << "°, " << odt.maxDihedral << "°] -> improved [" << q.minDihedral << "°, " << q.maxDihedral << "°], 1st percentile "
