@@ -629,8 +629,11 @@ struct Scorer {
   double bulkMin = 0;
   double operator()(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) const {
     if (!(signedVolume(a, b, c, d) > 0)) return -1;
-    const auto ang = dihedralAngles(a, b, c, d);
-    const double lo = *std::min_element(ang.begin(), ang.end()), hi = *std::max_element(ang.begin(), ang.end());
+    // The extreme angles from the extreme cosines: two acos instead of six (acos is monotonic,
+    // so they are the same numbers).
+    CosRange r;
+    dihedralCosines(a, b, c, d, r);
+    const double lo = std::acos(std::clamp(r.maxCos, -1.0, 1.0)) * kDeg, hi = std::acos(std::clamp(r.minCos, -1.0, 1.0)) * kDeg;
     const double targets = std::min(lo / minTarget, (180.0 - hi) / (180.0 - maxTarget));
     if (targets < 1.0 || bulkMin <= 0) return targets;
     return 1.0 + std::min(lo / bulkMin, 1.0);
