@@ -167,6 +167,37 @@ TEST(TetSmooth, TheTTubuleExampleImprovesWithOdtAloneAndMeetsTheTargetsWithImpro
             << q.p01MinDihedral << "°\n";
 }
 
+TEST(TetSmooth, AFlatCapOnTheBoundaryIsRemoved) {
+  // A pyramid (two tets under a square) with a flat cap tet on the square: the cap's two top
+  // faces meet at its edge (1, 3), which no other tet holds, at almost 180°.
+  TetMesh m;
+  const double eps = 1e-3;
+  m.points = {Vec3(0, 0, 0), Vec3(1, 0, eps), Vec3(1, 1, 0), Vec3(0, 1, eps), Vec3(0.5, 0.5, -1)};
+  m.tets = {{0, 1, 2, 4}, {0, 2, 3, 4}, {1, 3, 0, 2}};  // the cap's edge first: the improver tries it first
+  for (std::size_t t = 0; t < m.tets.size(); ++t)
+    if (m.signedVolume(t) < 0) std::swap(m.tets[t][2], m.tets[t][3]);
+  m.regions.assign(m.tets.size(), kRegionInside);
+  ensureBoundaryFaces(m);
+  ASSERT_GT(analyzeTets(m).maxDihedral, 179.0);
+  TetSmoothOptions o;
+  o.iterations = 0;
+  o.improve = true;
+  const TetSmoothResult r = smooth(m, o);
+  EXPECT_EQ(r.metrics.number("improve.caps_removed"), 1.0);
+  ASSERT_EQ(r.mesh.tets.size(), 2u);
+  const TetQuality q = analyzeTets(r.mesh);
+  EXPECT_EQ(q.inverted, 0u);
+  EXPECT_LT(q.maxDihedral, 179.0);
+  auto sorted = [](std::vector<TetFace> faces) {
+    for (TetFace& f : faces) std::sort(f.begin(), f.end());
+    std::sort(faces.begin(), faces.end());
+    return faces;
+  };
+  EXPECT_EQ(sorted(r.mesh.faces), sorted(boundaryFaces(r.mesh)));  // the top is the square's two faces now
+  EXPECT_EQ(r.mesh.faces.size(), 6u);
+  EXPECT_LE(std::abs(volume(r.mesh) / volume(m) - 1.0), 1e-3);
+}
+
 TEST(TetSmooth, RefusesBrokenMeshes) {
   TetMesh m = test::cubeTets(2);
   std::swap(m.tets[3][0], m.tets[3][1]);

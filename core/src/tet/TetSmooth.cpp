@@ -410,6 +410,9 @@ public:
 
   // Back onto the original boundary: the smooth patch fitted to the vertex's original ring (or its
   // original fan), or its original crease.
+  // How far a boundary vertex may leave the original boundary.
+  double maxDeviation() const { return maxDeviation_; }
+
   Vec3 projectBack(std::int32_t v, const Vec3& target) const {
     Vec3 x = target;
     const Vec3 slide = x - b_.original[v];
@@ -649,7 +652,7 @@ class Improver {
 public:
   Improver(WorkMesh& w, Boundary& b, const Smoother& smoother, const Scorer& score)
       : w_(w), b_(b), smoother_(smoother), score_(score) {}
-  std::size_t flips = 0, removals = 0, moves = 0, boundaryFlips = 0;
+  std::size_t flips = 0, removals = 0, moves = 0, boundaryFlips = 0, capsRemoved = 0;
 
   // Works on tet t; true if something changed.
   bool work(std::int32_t t) {
@@ -693,6 +696,7 @@ private:
     const bool onBoundary = !interiorEdge(a, b);
     if (onBoundary && !b_.facesListed) return false;
     const std::vector<std::int32_t> ring = w_.holding({a, b});
+    if (onBoundary && ring.size() == 1) return removeCap(a, b, ring[0]);
     if (ring.size() < (onBoundary ? 2u : 3u) || ring.size() > 9) return false;
     const std::int32_t region = w_.regions[ring[0]];
     for (std::int32_t t : ring)
@@ -792,6 +796,48 @@ private:
     } else {
       ++removals;
     }
+    return true;
+  }
+
+  // A cap: the only tet on boundary edge (a, b), so two of its faces are boundary faces. It goes,
+  // and its other two faces become the boundary, when that moves the boundary no farther than a
+  // boundary vertex may move (the distance between edges (a, b) and (c, d)), the new faces face
+  // the same way and their angles are acceptable, and edge (c, d) is not on the boundary already.
+  bool removeCap(std::int32_t a, std::int32_t b, std::int32_t t) {
+    const Tet k = w_.tets[t];
+    std::int32_t other[2], n = 0;
+    for (auto x : k)
+      if (x != a && x != b) other[n++] = x;
+    const std::int32_t c = other[0], d = other[1];
+    if (!interiorEdge(c, d) || b_.faceSet.count(faceKey(a, c, d)) || b_.faceSet.count(faceKey(b, c, d))) return false;
+    const auto f1 = b_.faceIndex.find(faceKey(a, b, c)), f2 = b_.faceIndex.find(faceKey(a, b, d));
+    if (f1 == b_.faceIndex.end() || f2 == b_.faceIndex.end() || b_.markers[f1->second] != b_.markers[f2->second])
+      return false;
+    const Vec3 &pa = w_.points[a], &pb = w_.points[b], &pc = w_.points[c], &pd = w_.points[d];
+    const Vec3 across = (pb - pa).cross(pd - pc);
+    if (!(across.norm() > 0) || std::abs((pc - pa).dot(across.normalized())) > smoother_.maxDeviation()) return false;
+    BoundaryFaces f;
+    f.withA = std::size_t(f1->second);
+    f.withB = std::size_t(f2->second);
+    f.marker = b_.markers[f1->second];
+    auto normal = [&](const TetFace& x) {
+      return Vec3((w_.points[x[1]] - w_.points[x[0]]).cross(w_.points[x[2]] - w_.points[x[0]]).normalized());
+    };
+    f.normal = normal(b_.faces[f.withA]) + normal(b_.faces[f.withB]);
+    // The faces opposite b and a, turned to face out of what remains.
+    auto reversed = [](TetFace x) { return TetFace{x[0], x[2], x[1]}; };
+    f.newWithA = reversed(outerFace(k, b));
+    f.newWithB = reversed(outerFace(k, a));
+    if (!newFacesKeepTheirSide(f)) return false;
+    auto smallestAngle = [&](const TetFace& x) {
+      const auto ang = triangleAngles(w_.points[x[0]], w_.points[x[1]], w_.points[x[2]]);
+      return std::min({ang[0], ang[1], ang[2]});
+    };
+    const double before = std::min(smallestAngle(b_.faces[f.withA]), smallestAngle(b_.faces[f.withB]));
+    if (std::min(smallestAngle(f.newWithA), smallestAngle(f.newWithB)) < std::min(before, kBoundaryAngleFloor)) return false;
+    w_.remove(t);
+    retireBoundaryEdge(a, b, c, d, f);
+    ++capsRemoved;
     return true;
   }
 
@@ -1121,6 +1167,7 @@ TetSmoothResult smoothTets(const TetMesh& input, const TetSmoothOptions& o, cons
     result.metrics.set("improve.edge_removals", first.removals + second.removals);
     result.metrics.set("improve.vertex_moves", first.moves + second.moves);
     result.metrics.set("improve.boundary_flips", first.boundaryFlips + second.boundaryFlips);
+    result.metrics.set("improve.caps_removed", first.capsRemoved + second.capsRemoved);
     result.metrics.set("improve.bulk_changes", second.flips + second.removals + second.moves + second.boundaryFlips);
   }
   result.mesh = work.toMesh(start, boundary);
