@@ -105,10 +105,12 @@ if(BIMESH_BUILD_STUDIO AND TARGET bimesh_studio_lib)
   add_dependencies(bimesh_studio_tests bimesh_test_slow bimesh_test_wrongapi ${_studio_plugins})
   # The translations test loads bin/translations/bimesh_de.qm.
   add_dependencies(bimesh_studio_tests bimesh_studio_lrelease)
+  # Each test gets a home of its own: the tests' settings (language, window state, recent files)
+  # would otherwise be one file that tests running in parallel write at the same time.
   foreach(name document undo cancel panel plugins pipeline session selection window translations inputs)
     add_test(NAME studio.${name} COMMAND bimesh_studio_tests ${name})
     set_tests_properties(studio.${name} PROPERTIES TIMEOUT 300
-      ENVIRONMENT "QT_QPA_PLATFORM=offscreen;BIMESH_PLUGIN_PATH=${BIMESH_TEST_PLUGIN_DIR}")
+      ENVIRONMENT "QT_QPA_PLATFORM=offscreen;BIMESH_PLUGIN_PATH=${BIMESH_TEST_PLUGIN_DIR};HOME=${CMAKE_CURRENT_BINARY_DIR}/studio-home/${name}")
   endforeach()
 
   add_executable(bimesh_studio_smoke studio/SmokeTest.cpp)
