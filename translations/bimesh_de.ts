@@ -2127,8 +2127,8 @@
         <translation>Isowert</translation>
     </message>
     <message>
-        <source>The iso-value: a number, &apos;auto&apos; (the map header&apos;s recommended contour, 1.5 RMS above the mean for MRC maps, else Otsu&apos;s threshold) or &apos;otsu&apos;. Inside is at or above the level. Ignored for label images unless given</source>
-        <translation>Der Isowert: eine Zahl, &apos;auto&apos; (die im Kopf der Karte empfohlene Kontur, bei MRC-Karten 1,5 RMS über dem Mittelwert, sonst der Otsu-Schwellenwert) oder &apos;otsu&apos;. Innen liegt bei oder über dem Wert. Bei Labelbildern ignoriert, außer er wird angegeben</translation>
+        <source>The iso-value: a number, &apos;auto&apos; (the map header&apos;s recommended contour, 1.5 RMS above the mean for MRC maps, else Otsu&apos;s threshold; after smoothing or downsampling always Otsu&apos;s threshold of the changed map) or &apos;otsu&apos;. Inside is at or above the level. Ignored for label images unless given</source>
+        <translation>Der Isowert: eine Zahl, &apos;auto&apos; (die im Kopf der Karte empfohlene Kontur, bei MRC-Karten 1,5 RMS über dem Mittelwert, sonst der Otsu-Schwellenwert; nach Glättung oder Verkleinerung stets der Otsu-Schwellenwert der veränderten Karte) oder &apos;otsu&apos;. Innen liegt bei oder über dem Wert. Bei Labelbildern ignoriert, außer er wird angegeben</translation>
     </message>
     <message>
         <source>Labels</source>

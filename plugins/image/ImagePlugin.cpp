@@ -60,8 +60,9 @@ public:
             .withHelp(QT_TRANSLATE_NOOP(
                 "image.isosurface",
                 "The iso-value: a number, 'auto' (the map header's recommended contour, 1.5 RMS above the mean "
-                "for MRC maps, else Otsu's threshold) or 'otsu'. Inside is at or above the level. Ignored for "
-                "label images unless given")),
+                "for MRC maps, else Otsu's threshold; after smoothing or downsampling always Otsu's threshold of "
+                "the changed map) or 'otsu'. Inside is at or above the level. Ignored for label images unless "
+                "given")),
         ParamSpec::string("label", QT_TRANSLATE_NOOP("image.isosurface", "Labels"), "")
             .withHelp(QT_TRANSLATE_NOOP(
                 "image.isosurface",
