@@ -1,10 +1,11 @@
 #include <bimesh/core/Error.h>
 #include <bimesh/mesh/SurfaceMesh.h>
 
+#include "util/TriangleSides.h"
+
 #include <OpenMesh/Core/System/omstream.hh>
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_reduce.h>
-#include <tbb/parallel_sort.h>
 
 #include <algorithm>
 #include <stdexcept>
@@ -40,34 +41,13 @@ struct EdgeRef {
   bool forward;
 };
 
-// The sides of the valid faces, sorted by key, then face and side. Bucketed by their low
-// vertex (a counting sort) and each bucket sorted on its own: linear, where one sort of three
-// sides per face was the slowest step of building big meshes.
+// The sides of the valid faces, sorted by key, then face and side.
 std::vector<EdgeRef> sortedSides(const std::vector<Triangle>& F, const std::vector<char>& valid, std::size_t vertexCount) {
-  std::vector<std::uint32_t> start(vertexCount + 1, 0);
-  for (std::uint32_t f = 0; f < F.size(); ++f) {
-    if (!valid[f]) continue;
-    for (int k = 0; k < 3; ++k) ++start[std::uint32_t(std::min(F[f][k], F[f][(k + 1) % 3])) + 1];
-  }
-  for (std::size_t v = 1; v <= vertexCount; ++v) start[v] += start[v - 1];
-  std::vector<EdgeRef> edges(start[vertexCount]);
-  {
-    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-    for (std::uint32_t f = 0; f < F.size(); ++f) {
-      if (!valid[f]) continue;
-      for (int k = 0; k < 3; ++k) {
-        const std::uint32_t a = F[f][k], b = F[f][(k + 1) % 3], lo = std::min(a, b), hi = std::max(a, b);
-        edges[fill[lo]++] = {std::uint64_t(lo) << 32 | hi, f, std::uint8_t(k), a < b};
-      }
-    }
-  }
-  // Within a bucket the sides are in face order already: a stable sort by key keeps it.
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, vertexCount, 4096), [&](const tbb::blocked_range<std::size_t>& r) {
-    for (std::size_t v = r.begin(); v < r.end(); ++v)
-      std::stable_sort(edges.begin() + start[v], edges.begin() + start[v + 1],
-                       [](const EdgeRef& x, const EdgeRef& y) { return x.key < y.key; });
-  });
-  return edges;
+  return util::sortedTriangleSides<EdgeRef>(
+      F, vertexCount, [&](std::uint32_t f) { return valid[f] != 0; },
+      [](std::uint32_t f, int k, std::uint32_t a, std::uint32_t b) {
+        return EdgeRef{util::sideKey(a, b), f, std::uint8_t(k), a < b};
+      });
 }
 
 // Orients every edge-connected part consistently across its manifold edges, keeping the

@@ -1,9 +1,9 @@
 #include <bimesh/quality/Quality.h>
 
+#include "util/TriangleSides.h"
 #include "util/UnionFind.h"
 
 #include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
 #include <tbb/parallel_reduce.h>
 
 #include <algorithm>
@@ -159,30 +159,13 @@ SurfaceQuality analyzeSurface(const std::vector<Vec3>& P, const std::vector<Tria
     std::uint32_t cornerLo, cornerHi;
     bool forward;  // traversed low -> high by its triangle
   };
-  // Sorted by (key, cornerLo): bucketed by the low vertex in face order (a counting sort, so
-  // cornerLo grows within a bucket), then each bucket stably sorted by key. Linear in the size.
-  std::vector<std::uint32_t> bucket(P.size() + 1, 0);
-  for (const Triangle& t : F)
-    for (int k = 0; k < 3; ++k) ++bucket[std::uint32_t(std::min(t[k], t[(k + 1) % 3])) + 1];
-  for (std::size_t v = 1; v <= P.size(); ++v) bucket[v] += bucket[v - 1];
-  std::vector<EdgeRef> edges(3 * F.size());
-  {
-    std::vector<std::uint32_t> fill(bucket.begin(), bucket.end() - 1);
-    for (std::size_t f = 0; f < F.size(); ++f) {
-      for (int k = 0; k < 3; ++k) {
-        const std::uint32_t i = F[f][k], j = F[f][(k + 1) % 3];
-        const std::uint32_t ci = std::uint32_t(3 * f + k), cj = std::uint32_t(3 * f + (k + 1) % 3);
-        if (i < j) edges[fill[i]++] = {(std::uint64_t(i) << 32) | j, ci, cj, true};
-        else edges[fill[j]++] = {(std::uint64_t(j) << 32) | i, cj, ci, false};
-      }
-    }
-  }
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, P.size(), 4096), [&](const tbb::blocked_range<std::size_t>& r) {
-    for (std::size_t v = r.begin(); v < r.end(); ++v)
-      std::stable_sort(edges.begin() + bucket[v], edges.begin() + bucket[v + 1],
-                       [](const EdgeRef& a, const EdgeRef& b) { return a.key < b.key; });
-  });
-  bucket = {};
+  // Sorted by (key, cornerLo): within a key, face order, and cornerLo grows with the face.
+  const std::vector<EdgeRef> edges = util::sortedTriangleSides<EdgeRef>(
+      F, P.size(), [](std::uint32_t) { return true; },
+      [](std::uint32_t f, int k, std::uint32_t i, std::uint32_t j) {
+        const std::uint32_t ci = 3 * f + std::uint32_t(k), cj = 3 * f + std::uint32_t((k + 1) % 3);
+        return i < j ? EdgeRef{util::sideKey(i, j), ci, cj, true} : EdgeRef{util::sideKey(i, j), cj, ci, false};
+      });
 
   std::vector<char> referenced(P.size(), 0);
   for (const Triangle& t : F)
