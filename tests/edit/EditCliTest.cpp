@@ -6,8 +6,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include <sys/wait.h>
-
 #include <fstream>
 #include <set>
 
@@ -16,9 +14,7 @@ using namespace bimesh;
 namespace {
 
 int runCli(const std::string& args, const std::filesystem::path& log) {
-  const std::string command = std::string(BIMESH_CLI) + " " + args + " > " + log.string() + " 2>&1";
-  const int status = std::system(command.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return test::runLogged(std::string(BIMESH_CLI) + " " + args, log);
 }
 
 SurfaceQuality readQuality(const std::filesystem::path& path) {

@@ -9,16 +9,12 @@
 
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-
 using namespace bimesh;
 
 namespace {
 
 int runCli(const std::string& args, const std::filesystem::path& log) {
-  const std::string command = std::string(BIMESH_CLI) + " " + args + " > " + log.string() + " 2>&1";
-  const int status = std::system(command.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return test::runLogged(std::string(BIMESH_CLI) + " " + args, log);
 }
 
 SurfaceQuality readSurface(const std::filesystem::path& path) {

@@ -4,6 +4,8 @@
 #include <bimesh/io/MeshIO.h>
 
 #include <cmath>
+#include <cstdlib>
+#include <sys/wait.h>
 #include <unistd.h>
 #include <fstream>
 #include <map>
@@ -138,6 +140,12 @@ std::string errorReading(const std::filesystem::path& path) {
     return e.what();
   }
   return "";
+}
+
+int runLogged(const std::string& commandLine, const std::filesystem::path& log) {
+  const std::string command = commandLine + " > " + log.string() + " 2>&1";
+  const int status = std::system(command.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
 }  // namespace bimesh::test

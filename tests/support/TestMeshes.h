@@ -29,6 +29,10 @@ std::filesystem::path sharedData();
 std::string readText(const std::filesystem::path& path);
 void writeText(const std::filesystem::path& path, const std::string& text);
 
+// Runs a shell command line with its output (both streams) to `log`; its exit code, -1 when it
+// did not exit normally.
+int runLogged(const std::string& commandLine, const std::filesystem::path& log);
+
 // The message of the InputError that reading the file gives, or "" when it reads.
 std::string errorReading(const std::filesystem::path& path);
 
