@@ -12,6 +12,7 @@
 #include <QDoubleSpinBox>
 #include <QLabel>
 #include <QLineEdit>
+#include <QProgressBar>
 #include <QPushButton>
 #include <QSpinBox>
 #include <QToolButton>
@@ -26,6 +27,22 @@ void typeInto(QWidget* w, const QString& text) {
   QTest::keyClicks(w, text);
   QTest::keyClick(w, Qt::Key_Tab);
 }
+// Fails at once, like a stage given an input it cannot use.
+class FailingStage : public Stage {
+public:
+  FailingStage() {
+    info_.id = "test.fail";
+    info_.version = "1.0.0";
+    info_.title = "Fail";
+    info_.inputs = {{"surface", kinds(DataKind::Surface), "Surface", "", false}};
+    info_.outputs = {{"surface", kinds(DataKind::Surface), "Surface", "", false}};
+  }
+  const StageInfo& info() const override { return info_; }
+  StageOutput run(const StageInputs&, const ParamSet&, Progress&) const override { throw InputError("no use"); }
+
+private:
+  StageInfo info_;
+};
 // Takes only tet meshes; its id sorts first.
 class TetsOnlyStage : public Stage {
 public:
@@ -246,6 +263,73 @@ private slots:
     QVERIFY(tets.committed);
     panel.setCurrentModel(studio.document().models().back().id);
     QCOMPARE(panel.stageId(), QStringLiteral("tet.smooth"));
+  }
+
+  void runIsDisabledWhileAStageRuns() {
+    // One run at a time: while one runs Run is off, progress and Cancel are on; Run comes back
+    // after a cancel, a failure and a success.
+    const auto dir = support::scratch("panel_running");
+    Studio studio;  // test.slow from BIMESH_PLUGIN_PATH
+    if (!studio.registry().find("test.slow")) QSKIP("test.slow is not on BIMESH_PLUGIN_PATH");
+    studio.registry().add(std::make_shared<FailingStage>());
+    StagePanel panel(studio);
+    panel.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&panel));
+    const ModelId id = support::openAndWait(studio, support::writeSphere(dir));
+    panel.setStage(QStringLiteral("test.slow"));
+    panel.setCurrentModel(id);
+    panel.editor(QStringLiteral("seconds"))->setValue(60.0);
+    auto* progress = panel.findChild<QProgressBar*>();
+    QVERIFY(progress);
+    QVERIFY(panel.runButton()->isEnabled());
+    QVERIFY(!panel.cancelButton()->isEnabled());
+    int finished = 0;
+    RunStatus status = RunStatus::Ok;
+    connect(&studio.runner(), &StageRunner::jobFinished, this, [&](StageJob* job, bool) {
+      status = job->result().status;
+      ++finished;
+    });
+
+    QTest::mouseClick(panel.runButton(), Qt::LeftButton);
+    QCOMPARE(studio.runner().jobs().size(), qsizetype(1));
+    QVERIFY(panel.running());
+    QVERIFY(!panel.runButton()->isEnabled());
+    QVERIFY(panel.cancelButton()->isEnabled());
+    QVERIFY(progress->isVisible());
+    // A second click (or a call) starts nothing.
+    QTest::mouseClick(panel.runButton(), Qt::LeftButton);
+    QVERIFY(!panel.run());
+    QCOMPARE(studio.runner().jobs().size(), qsizetype(1));
+    // The stage chosen meanwhile does not bring Run back either.
+    panel.setStage(QStringLiteral("test.fail"));
+    QVERIFY(!panel.runButton()->isEnabled());
+    panel.setStage(QStringLiteral("test.slow"));
+
+    QTest::mouseClick(panel.cancelButton(), Qt::LeftButton);
+    QVERIFY(QTest::qWaitFor([&] { return finished == 1; }, 10000));
+    QCOMPARE(status, RunStatus::Cancelled);
+    QVERIFY(!panel.running());
+    QVERIFY(panel.runButton()->isEnabled());
+    QVERIFY(!panel.cancelButton()->isEnabled());
+    QVERIFY(!progress->isVisible());
+    QVERIFY(studio.runner().jobs().isEmpty());
+
+    panel.setStage(QStringLiteral("test.fail"));
+    QTest::mouseClick(panel.runButton(), Qt::LeftButton);
+    QVERIFY(QTest::qWaitFor([&] { return finished == 2; }, 10000));
+    QVERIFY(status != RunStatus::Ok && status != RunStatus::Cancelled);
+    QVERIFY(panel.runButton()->isEnabled());
+    QVERIFY(!panel.cancelButton()->isEnabled());
+    QVERIFY(panel.findChild<QLabel*>(QStringLiteral("status"))->text().contains(QStringLiteral("no use")));
+
+    panel.setStage(QStringLiteral("test.slow"));
+    panel.editor(QStringLiteral("seconds"))->setValue(0.0);
+    QTest::mouseClick(panel.runButton(), Qt::LeftButton);
+    QVERIFY(!panel.runButton()->isEnabled());
+    QVERIFY(QTest::qWaitFor([&] { return finished == 3; }, 10000));
+    QCOMPARE(status, RunStatus::Ok);
+    QVERIFY(panel.runButton()->isEnabled());
+    QVERIFY(!progress->isVisible());
   }
 
   void missingInputIsReportedNotRun() {

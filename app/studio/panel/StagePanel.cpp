@@ -306,6 +306,8 @@ StageRequest StagePanel::request() const {
 }
 
 StageJob* StagePanel::run() {
+  // One run at a time from the panel: a second click would start a second job on the same input.
+  if (running()) return nullptr;
   QString error;
   StageJob* job = studio_.runner().start(request(), &error);
   if (!job) {
@@ -320,6 +322,7 @@ StageJob* StagePanel::run() {
 
 void StagePanel::watch(StageJob* job) {
   job_ = job;
+  run_->setEnabled(false);
   cancel_->setEnabled(true);
   progress_->setValue(0);
   progress_->setVisible(true);
@@ -331,6 +334,8 @@ void StagePanel::watch(StageJob* job) {
   });
   connect(job, &Job::finished, this, [this, job] {
     if (job_ != job) return;
+    job_ = nullptr;
+    run_->setEnabled(true);
     cancel_->setEnabled(false);
     progress_->setVisible(false);
     const StageResult& r = job->result();
@@ -343,6 +348,8 @@ void StagePanel::watch(StageJob* job) {
 void StagePanel::cancel() {
   if (job_) job_->cancel();
 }
+
+bool StagePanel::running() const { return job_ && job_->isRunning(); }
 
 void StagePanel::resetDefaults() {
   for (ParamEditor* e : std::as_const(editors_)) e->reset();

@@ -41,6 +41,8 @@ public:
   QPushButton* runButton() const { return run_; }
   QPushButton* cancelButton() const { return cancel_; }
   StageRequest request() const;
+  // True while a run started from the panel has not finished: Run is disabled meanwhile.
+  bool running() const;
 
 public slots:
   StageJob* run();
