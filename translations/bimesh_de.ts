@@ -1025,7 +1025,7 @@
     <name>bimesh::studio::LengthEditor</name>
     <message>
         <source>% of diagonal</source>
-        <translation>% der Diagonale</translation>
+        <translation type="vanished">% der Diagonale</translation>
     </message>
     <message>
         <source>absolute</source>
@@ -1042,6 +1042,18 @@
     <message>
         <source>= %1% of its diagonal</source>
         <translation>= %1 % ihrer Diagonale</translation>
+    </message>
+    <message>
+        <source>% diag.</source>
+        <translation>% Diag.</translation>
+    </message>
+    <message>
+        <source>Percent of the bounding-box diagonal of the first input</source>
+        <translation>Prozent der Diagonale des Begrenzungsquaders der ersten Eingabe</translation>
+    </message>
+    <message>
+        <source>Absolute, in the units of the input&apos;s coordinates</source>
+        <translation>Absolut, in den Einheiten der Koordinaten der Eingabe</translation>
     </message>
 </context>
 <context>

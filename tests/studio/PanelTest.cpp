@@ -14,6 +14,7 @@
 #include <QLineEdit>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QStyleOptionComboBox>
 #include <QSpinBox>
 #include <QToolButton>
 
@@ -43,6 +44,14 @@ public:
 private:
   StageInfo info_;
 };
+// The width a combo box needs to show `text` whole, as its style draws it.
+int comboWidthFor(QComboBox* combo, const QString& text) {
+  QStyleOptionComboBox opt;
+  opt.initFrom(combo);
+  opt.editable = combo->isEditable();
+  const QSize contents(combo->fontMetrics().horizontalAdvance(text), combo->fontMetrics().height());
+  return combo->style()->sizeFromContents(QStyle::CT_ComboBox, &opt, contents, combo).width();
+}
 // Takes only tet meshes; its id sorts first.
 class TetsOnlyStage : public Stage {
 public:
@@ -330,6 +339,41 @@ private slots:
     QCOMPARE(status, RunStatus::Ok);
     QVERIFY(panel.runButton()->isEnabled());
     QVERIFY(!progress->isVisible());
+  }
+
+  void lengthUnitsFitTheDock() {
+    // The dock is about 390 px wide: every length's number and unit must show whole there.
+    Studio studio(Studio::Plugins::None);
+    studio.plugins().loadFolder(BIMESH_PLUGIN_DIR);
+    studio.registry().add(std::make_shared<support::EchoParamsStage>());
+    StagePanel panel(studio);
+    panel.resize(380, 900);
+    panel.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&panel));
+    int lengths = 0;
+    for (const StagePtr& stage : studio.registry().stages()) {
+      panel.setStage(QString::fromStdString(stage->info().id));
+      if (auto* toggle = panel.findChild<QToolButton*>(QStringLiteral("advancedToggle"))) toggle->setChecked(true);
+      QCoreApplication::sendPostedEvents();
+      QCoreApplication::processEvents();
+      for (const ParamSpec& spec : stage->info().params) {
+        if (spec.type != ParamType::Length) continue;
+        ParamEditor* e = panel.editor(QString::fromStdString(spec.key));
+        auto* unit = e->findChild<QComboBox*>(QStringLiteral("unit"));
+        QVERIFY(unit && unit->isVisible());
+        const QString what = QString::fromStdString(stage->info().id + " " + spec.key);
+        for (int i = 0; i < unit->count(); ++i)
+          QVERIFY2(unit->width() >= comboWidthFor(unit, unit->itemText(i)),
+                   qPrintable(QStringLiteral("%1: '%2' is cut off (%3 px of %4)")
+                                  .arg(what, unit->itemText(i)).arg(unit->width()).arg(comboWidthFor(unit, unit->itemText(i)))));
+        QVERIFY2(unit->itemData(0, Qt::ToolTipRole).toString().contains(QStringLiteral("diagonal")), qPrintable(what));
+        QWidget* spin = e->editor();
+        QVERIFY2(spin->width() >= spin->minimumSizeHint().width(), qPrintable(what + QStringLiteral(": the number is squeezed")));
+        QVERIFY2(unit->mapTo(&panel, QPoint(unit->width(), 0)).x() <= panel.width(), qPrintable(what + QStringLiteral(": off the panel")));
+        ++lengths;
+      }
+    }
+    QVERIFY(lengths >= 5);  // refine, coarsen, repair, fill holes, remesh, the echo stage
   }
 
   void missingInputIsReportedNotRun() {

@@ -139,10 +139,14 @@ public:
     spin_->setStepType(QAbstractSpinBox::AdaptiveDecimalStepType);
     unit_ = new QComboBox(this);
     unit_->setObjectName(QStringLiteral("unit"));
-    unit_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
-    unit_->setMinimumContentsLength(6);
-    unit_->addItem(tr("% of diagonal"), true);
+    // Short unit names, so that the combo box gets the width of its text in a narrow panel (the
+    // spin box takes what is left); the long ones are the items' tooltips.
+    unit_->setSizeAdjustPolicy(QComboBox::AdjustToContents);
+    unit_->setSizePolicy(QSizePolicy::Fixed, QSizePolicy::Fixed);
+    unit_->addItem(tr("% diag."), true);
+    unit_->setItemData(0, tr("Percent of the bounding-box diagonal of the first input"), Qt::ToolTipRole);
     unit_->addItem(spec_.unit.empty() ? tr("absolute") : stageText(info, spec_.unit), false);
+    unit_->setItemData(1, tr("Absolute, in the units of the input's coordinates"), Qt::ToolTipRole);
     unit_->setToolTip(tr("Relative lengths are a percentage of the bounding-box diagonal of the first input, "
                          "resolved when the stage runs, so a recorded pipeline suits other inputs too."));
     hint_ = new QLabel(this);
