@@ -376,6 +376,61 @@ private slots:
     QVERIFY(lengths >= 5);  // refine, coarsen, repair, fill holes, remesh, the echo stage
   }
 
+  void valuesFollowTheModelFamily() {
+    // Values set for a model come back for it and the models made from it; another model (of
+    // another size, where absolute lengths mean something else) starts from the defaults.
+    const auto dir = support::scratch("panel_values");
+    Studio studio(Studio::Plugins::None);
+    studio.registry().add(std::make_shared<support::EchoParamsStage>());
+    StagePanel panel(studio);
+    panel.setStage(QStringLiteral("test.echo"));
+    auto* count = qobject_cast<QSpinBox*>(panel.editor(QStringLiteral("count"))->editor());
+    ParamEditor* size = panel.editor(QStringLiteral("size"));
+    // Set before any model is loaded: kept for the first one.
+    count->setValue(17);
+    const ModelId a = support::openAndWait(studio, support::writeSphere(dir, "a.off"));
+    panel.setCurrentModel(a);
+    count = qobject_cast<QSpinBox*>(panel.editor(QStringLiteral("count"))->editor());
+    QCOMPARE(count->value(), 17);
+    size->setValue(Length{0.4, false});
+
+    // Another file: the defaults.
+    const ModelId b = support::openAndWait(studio, support::writeSphere(dir, "b.off", 2));
+    panel.setCurrentModel(b);
+    QCOMPARE(count->value(), 12);
+    QCOMPARE(std::get<std::string>(size->value()), std::string("1.5%"));
+    count->setValue(30);
+
+    // Back to the first: its values.
+    panel.setCurrentModel(a);
+    QCOMPARE(count->value(), 17);
+    QCOMPARE(std::get<Length>(size->value()).value, 0.4);
+
+    // A result of the first has its size: its values too, also in a new form for the stage.
+    const auto run = support::runAndWait(studio, panel.request());
+    QVERIFY(run.committed);
+    const ModelId result = studio.document().models().back().id;
+    QCOMPARE(studio.document().model(result)->source, a);
+    panel.setCurrentModel(b);
+    panel.setCurrentModel(result);
+    QCOMPARE(count->value(), 17);
+    panel.setStage(QStringLiteral("test.keep_faces_missing"));  // unknown: nothing changes
+    QCOMPARE(panel.stageId(), QStringLiteral("test.echo"));
+
+    // Choosing the model in the input box works like selecting it.
+    QComboBox* input = panel.inputSelector(QStringLiteral("surface"));
+    input->setCurrentIndex(input->findData(QVariant::fromValue<qulonglong>(b)));
+    QCOMPARE(count->value(), 30);
+
+    // Defaults forget the values of this model only.
+    panel.resetDefaults();
+    QCOMPARE(count->value(), 12);
+    panel.setCurrentModel(a);
+    QCOMPARE(count->value(), 17);
+    panel.setCurrentModel(b);
+    QCOMPARE(count->value(), 12);
+  }
+
   void missingInputIsReportedNotRun() {
     Studio studio(Studio::Plugins::None);
     studio.registry().add(std::make_shared<support::EchoParamsStage>());

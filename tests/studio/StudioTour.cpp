@@ -406,8 +406,8 @@ int guide(MainWindow& w, Studio& studio, const QString& work, const QString& exa
   }
   setChecked(w, faces, true);
 
-  // (b) A cryo-EM map: iso-surface, remesh, tets. The panel keeps each stage's last values, so
-  // the domain is set back to the inside.
+  // (b) A cryo-EM map: iso-surface, remesh, tets. The panel keeps values per model, so the map
+  // starts from the defaults; the domain is given anyway.
   showOnly(doc, {});
   const ModelId mapId = open(studio, w, map);
   describe(studio, mapId);
@@ -457,7 +457,7 @@ int guide(MainWindow& w, Studio& studio, const QString& work, const QString& exa
   describe(studio, sesRemeshed.result);
   Run sesTets = runFromPanel(w, studio, "tet.generate", sesRemeshed.result,
                              {{QStringLiteral("domain"), std::string("outside")}, {QStringLiteral("outer"), std::string("sphere")},
-                              {QStringLiteral("max_depth"), std::int64_t(0)}});  // automatic again after the map's 7
+                              {QStringLiteral("max_depth"), std::int64_t(0)}});  // automatic (the map's 7 stays with the map)
   if (!sesTets.result) return 1;
   describe(studio, sesTets.result);
   showOnly(doc, {ses.result, sesTets.result});

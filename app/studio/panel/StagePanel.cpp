@@ -103,9 +103,42 @@ void StagePanel::setStage(const QString& id) {
 }
 
 void StagePanel::rememberValues() {
-  if (stageId_.isEmpty()) return;
-  auto& values = remembered_[stageId_];
+  if (stageId_.isEmpty() || !familyShown_) return;
+  auto& values = remembered_[{stageId_, family_}];
   for (auto it = editors_.cbegin(); it != editors_.cend(); ++it) values[it.key()] = it.value()->value();
+}
+
+ModelId StagePanel::familyOf(ModelId id) const {
+  const Document& doc = studio_.document();
+  for (int guard = 0; guard < 10000; ++guard) {
+    const Model* m = doc.model(id);
+    if (!m || !m->source || !doc.model(m->source)) return m ? id : 0;
+    id = m->source;
+  }
+  return id;
+}
+
+void StagePanel::followInputFamily() {
+  // The editors show the values last set for the first input's family, or the defaults.
+  StagePtr stage = studio_.registry().find(stageId_.toStdString());
+  if (!stage) return;
+  ModelId family = 0;
+  if (!stage->info().inputs.empty())
+    if (QComboBox* first = inputs_.value(QString::fromStdString(stage->info().inputs.front().role)))
+      family = familyOf(first->currentData().toULongLong());
+  if (familyShown_ && family == family_) return;
+  rememberValues();
+  const ValuesKey key{stageId_, family};
+  // Values set before any model was loaded go to the first one.
+  if (familyShown_ && family_ == 0 && !remembered_.contains(key) && remembered_.contains({stageId_, 0}))
+    remembered_.insert(key, remembered_.take({stageId_, 0}));
+  const auto values = remembered_.value(key);
+  for (auto it = editors_.cbegin(); it != editors_.cend(); ++it) {
+    if (values.contains(it.key())) it.value()->setValue(values.value(it.key()));
+    else it.value()->reset();
+  }
+  family_ = family;
+  familyShown_ = true;
 }
 
 void StagePanel::rebuild() {
@@ -155,12 +188,11 @@ void StagePanel::rebuild() {
   auto* adv = new QFormLayout(advanced_);
   adv->setRowWrapPolicy(QFormLayout::WrapLongRows);
   adv->setContentsMargins(0, 0, 0, 0);
-  const auto& remembered = remembered_.value(stageId_);
+  familyShown_ = false;  // the values come with the inputs (followInputFamily)
   int advancedCount = 0;
   for (const ParamSpec& spec : info.params) {
     ParamEditor* e = ParamEditor::create(info, spec, params);
     const QString key = QString::fromStdString(spec.key);
-    if (remembered.contains(key)) e->setValue(remembered.value(key));
     editors_.insert(key, e);
     auto* label = new QLabel(stageText(info, spec.label.empty() ? spec.key : spec.label) + QLatin1Char(':'), params);
     label->setToolTip(e->toolTip());
@@ -246,6 +278,7 @@ void StagePanel::refreshInputs() {
     combo->setCurrentIndex(pick);
     if (combo->count() == 0) combo->addItem(tr("(no %1 loaded)").arg(QString::fromStdString(describeKinds(port.kinds))), QVariant::fromValue<qulonglong>(0));
   }
+  followInputFamily();
   updateDiagonal();
 }
 
@@ -353,7 +386,7 @@ bool StagePanel::running() const { return job_ && job_->isRunning(); }
 
 void StagePanel::resetDefaults() {
   for (ParamEditor* e : std::as_const(editors_)) e->reset();
-  remembered_.remove(stageId_);
+  remembered_.remove({stageId_, family_});
 }
 
 }  // namespace bimesh::studio

@@ -8,6 +8,7 @@
 
 #include <QHash>
 #include <QMap>
+#include <QPair>
 #include <QPointer>
 #include <QWidget>
 
@@ -58,6 +59,8 @@ private:
   void refreshInputs();
   void updateDiagonal();
   void rememberValues();
+  void followInputFamily();
+  ModelId familyOf(ModelId id) const;
   void watch(StageJob* job);
 
   Studio& studio_;
@@ -73,7 +76,13 @@ private:
   QComboBox* resultMode_ = nullptr;
   QHash<QString, QComboBox*> inputs_;
   QHash<QString, ParamEditor*> editors_;
-  QHash<QString, QMap<QString, ParamValue>> remembered_;  // per stage, while the app runs
+  // The values last set, per stage and model family (a model opened from a file and all that
+  // was made from it, which have its size), while the app runs. Absolute lengths or levels that
+  // suit one model rarely suit another: a model of another family starts from the defaults.
+  using ValuesKey = QPair<QString, ModelId>;
+  QHash<ValuesKey, QMap<QString, ParamValue>> remembered_;
+  ModelId family_ = 0;          // the family whose values the editors show
+  bool familyShown_ = false;    // false right after the form was built
   QPushButton* run_;
   QPushButton* cancel_;
   QPushButton* defaults_;
