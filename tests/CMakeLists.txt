@@ -96,7 +96,7 @@ if(BIMESH_BUILD_STUDIO AND TARGET bimesh_studio_lib)
     studio/StudioTestMain.cpp studio/StudioTestSupport.h studio/StudioTestSupport.cpp
     studio/DocumentTest.cpp studio/UndoTest.cpp studio/CancelTest.cpp studio/PanelTest.cpp
     studio/PluginsTest.cpp studio/PipelineTest.cpp studio/SessionTest.cpp studio/SelectionTest.cpp
-    studio/WindowTest.cpp studio/TranslationsTest.cpp studio/InputsTest.cpp)
+    studio/WindowTest.cpp studio/TranslationsTest.cpp studio/InputsTest.cpp studio/SlicesTest.cpp)
   set_target_properties(bimesh_studio_tests PROPERTIES AUTOMOC ON)
   target_include_directories(bimesh_studio_tests PRIVATE studio)
   target_link_libraries(bimesh_studio_tests PRIVATE bimesh_studio_lib bimesh_test_support Qt6::Test bimesh_warnings)
@@ -107,7 +107,7 @@ if(BIMESH_BUILD_STUDIO AND TARGET bimesh_studio_lib)
   add_dependencies(bimesh_studio_tests bimesh_studio_lrelease)
   # Each test gets a home of its own: the tests' settings (language, window state, recent files)
   # would otherwise be one file that tests running in parallel write at the same time.
-  foreach(name document undo cancel panel plugins pipeline session selection window translations inputs)
+  foreach(name document undo cancel panel plugins pipeline session selection window translations inputs slices)
     add_test(NAME studio.${name} COMMAND bimesh_studio_tests ${name})
     set_tests_properties(studio.${name} PROPERTIES TIMEOUT 300
       ENVIRONMENT "QT_QPA_PLATFORM=offscreen;BIMESH_PLUGIN_PATH=${BIMESH_TEST_PLUGIN_DIR};HOME=${CMAKE_CURRENT_BINARY_DIR}/studio-home/${name}")

@@ -954,6 +954,21 @@
     </message>
 </context>
 <context>
+    <name>bimesh::studio::ImageSlicesBox</name>
+    <message>
+        <source>Slices</source>
+        <translation>Schnitte</translation>
+    </message>
+    <message>
+        <source>Three orthogonal slices through the image, in grey levels from its 1st percentile (black) to the header&apos;s contour level or its 99th percentile (white)</source>
+        <translation>Drei orthogonale Schnitte durch das Bild, in Grauwerten von seinem 1. Perzentil (schwarz) bis zur Konturstufe aus dem Header oder seinem 99. Perzentil (weiß)</translation>
+    </message>
+    <message>
+        <source>Where the slice across the %1 axis cuts (voxel index)</source>
+        <translation>Wo der Schnitt quer zur %1-Achse liegt (Voxelindex)</translation>
+    </message>
+</context>
+<context>
     <name>bimesh::studio::InfoDock</name>
     <message>
         <source>&lt;i&gt;No model selected. Open a file with File › Open or drop one on the window.&lt;/i&gt;</source>

@@ -36,6 +36,8 @@ add_library(bimesh_studio_lib STATIC
   viewport/CameraMath.h viewport/CameraMath.cpp
   viewport/Picking.h viewport/Picking.cpp
   viewport/SceneMaterials.h viewport/SceneMaterials.cpp
+  viewport/SliceImages.h viewport/SliceImages.cpp
+  viewport/SliceView.h viewport/SliceView.cpp
   viewport/ModelView.h viewport/ModelView.cpp
   viewport/Viewport.h viewport/Viewport.cpp
   ui/Icons.h ui/Icons.cpp
@@ -45,6 +47,7 @@ add_library(bimesh_studio_lib STATIC
   ui/PluginsDialog.h ui/PluginsDialog.cpp
   ui/JobsBar.h ui/JobsBar.cpp
   ui/InfoDock.h ui/InfoDock.cpp
+  ui/ImageSlicesBox.h ui/ImageSlicesBox.cpp
   ui/CrossSectionDock.h ui/CrossSectionDock.cpp
   ui/TransformDialog.h ui/TransformDialog.cpp
   ui/LanguageMenu.h ui/LanguageMenu.cpp

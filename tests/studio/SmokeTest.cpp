@@ -1,7 +1,7 @@
 // Smoke test of the whole application under Xvfb with Mesa's software OpenGL: open the example,
 // run a stage through the generated panel, capture the Qt3D viewport and check that the image
 // shows the background where it should (corners) and a shaded mesh in the middle; then colour
-// by quality and cut the view, and check again.
+// by quality and cut the view, and check again; an image shows three grey slices.
 #include "Studio.h"
 #include "panel/StagePanel.h"
 #include "ui/CrossSectionDock.h"
@@ -9,6 +9,8 @@
 #include "ui/MainWindow.h"
 #include "ui/ModelsDock.h"
 #include "viewport/Viewport.h"
+
+#include <bimesh/image/ImageVolume.h>
 
 #include <QApplication>
 #include <QPushButton>
@@ -18,6 +20,7 @@
 #include <QStandardPaths>
 #include <QTest>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 
@@ -195,6 +198,54 @@ int main(int argc, char** argv) {
   const QImage picked = settledFrame(window);
   save(picked, "selection.png");
   window.viewport()->setTool(Viewport::Tool::Navigate);
+
+  // An image shows three orthogonal grey slices through its middle, not only its box.
+  {
+    Document& doc = studio.document();
+    for (const Model& m : doc.models())
+      if (m.data.kind() != DataKind::Selection) doc.setVisible(m.id, false);
+    auto image = std::make_shared<ImageVolume>();
+    image->dims = {40, 32, 24};
+    image->spacing = Vec3(1.0, 1.25, 1.5);
+    image->voxels.resize(image->voxelCount());
+    for (int k = 0; k < 24; ++k)
+      for (int j = 0; j < 32; ++j)
+        for (int i = 0; i < 40; ++i)
+          image->voxels[image->index(i, j, k)] = float(std::exp(-((i - 20) * (i - 20) + (j - 16) * (j - 16) + (k - 12) * (k - 12)) / 150.0));
+    Model m;
+    m.name = QStringLiteral("blob");
+    m.data = Data(std::shared_ptr<const ImageVolume>(image));
+    m.color = Qt::white;
+    const ModelId id = doc.addModel(m, QStringLiteral("Add a blob"));
+    window.modelsDock()->setCurrentModel(id);
+    window.viewport()->setStandardView(Viewport::StandardView::Isometric);
+    auto greys = [](const QImage& img, int* levels) {
+      QSet<int> seen;
+      qint64 n = 0;
+      const QColor top(0x5b, 0x63, 0x78), bottom(0x1f, 0x23, 0x2d);
+      for (int y = 0; y < img.height(); y += 2)
+        for (int x = 0; x < img.width(); x += 2) {
+          const QRgb p = img.pixel(x, y);
+          if (near(p, backgroundAt(y, img.height(), top, bottom), 14)) continue;
+          if (std::abs(qRed(p) - qGreen(p)) > 3 || std::abs(qGreen(p) - qBlue(p)) > 3) continue;
+          ++n;
+          seen.insert(qGreen(p));
+        }
+      *levels = seen.size();
+      return double(n) / (double(img.width() / 2) * double(img.height() / 2));
+    };
+    const QImage sliced = settledFrame(window);
+    save(sliced, "image-slices.png");
+    int levels = 0;
+    const double covered = greys(sliced, &levels);
+    check(analyze(sliced).cornersAreBackground && covered > 0.1 && levels > 60,
+          QStringLiteral("an image shows its slices in grey (%1% of the view, %2 grey levels)").arg(100 * covered, 0, 'f', 1).arg(levels));
+    ImageSlices off = window.viewport()->imageSlices(id);
+    off.visible = false;
+    window.viewport()->setImageSlices(id, off);
+    const double boxOnly = greys(settledFrame(window), &levels);
+    check(boxOnly < 0.02, QStringLiteral("without its slices only its box is left (%1% of the view)").arg(100 * boxOnly, 0, 'f', 1));
+  }
 
   std::printf("%d failure(s)\n", failures);
   studio.document().undoStack()->setClean();  // no "save the session?" question on close

@@ -2,7 +2,9 @@
 
 #include "Log.h"
 #include "document/Document.h"
+#include "ui/ImageSlicesBox.h"
 
+#include <QHBoxLayout>
 #include <QLabel>
 #include <QPlainTextEdit>
 #include <QSplitter>
@@ -12,12 +14,18 @@ namespace bimesh::studio {
 
 InfoDock::InfoDock(Document& doc, Log& log, QWidget* parent) : QWidget(parent), doc_(doc) {
   auto* split = new QSplitter(Qt::Vertical, this);
-  info_ = new QLabel(split);
+  auto* top = new QWidget(split);
+  auto* row = new QHBoxLayout(top);
+  row->setContentsMargins(0, 0, 0, 0);
+  info_ = new QLabel(top);
   info_->setObjectName(QStringLiteral("modelInfo"));
   info_->setAlignment(Qt::AlignTop | Qt::AlignLeft);
   info_->setWordWrap(true);
   info_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   info_->setMargin(4);
+  slices_ = new ImageSlicesBox(top);
+  row->addWidget(info_, 1);
+  row->addWidget(slices_, 0, Qt::AlignTop);
   log_ = new QPlainTextEdit(split);
   log_->setObjectName(QStringLiteral("log"));
   log_->setReadOnly(true);

@@ -1,6 +1,6 @@
 #pragma once
-// Information and log: what the current model is (kind, sizes, bounds, file, how it was made)
-// above the read-only log of the session (stage messages, timings, metrics, errors).
+// Information and log: what the current model is (kind, sizes, bounds, file, how it was made;
+// for an image, where its slices cut) above the read-only log of the session (stage messages, timings, metrics, errors).
 
 #include "document/Model.h"
 
@@ -12,6 +12,7 @@ class QPlainTextEdit;
 namespace bimesh::studio {
 
 class Document;
+class ImageSlicesBox;
 class Log;
 
 class InfoDock : public QWidget {
@@ -20,12 +21,15 @@ public:
   InfoDock(Document& doc, Log& log, QWidget* parent = nullptr);
   void setModel(ModelId id);
   QPlainTextEdit* logView() const { return log_; }
+  // Shown beside the information while the current model is an image.
+  ImageSlicesBox* slicesBox() const { return slices_; }
 
 private:
   void refresh();
   Document& doc_;
   ModelId id_ = 0;
   QLabel* info_;
+  ImageSlicesBox* slices_;
   QPlainTextEdit* log_;
 };
 

@@ -15,6 +15,7 @@
 #include "session/Session.h"
 #include "ui/CrossSectionDock.h"
 #include "ui/Icons.h"
+#include "ui/ImageSlicesBox.h"
 #include "ui/InfoDock.h"
 #include "ui/JobsBar.h"
 #include "ui/LanguageMenu.h"
@@ -156,9 +157,14 @@ MainWindow::MainWindow(Studio& studio, QWidget* parent) : QMainWindow(parent), s
     crossSection_->setBounds(studio_.document().bounds(false));
   });
   connect(&doc, &Document::modelRemoved, this, [this] { crossSection_->setBounds(studio_.document().bounds(false)); });
-  connect(&doc, &Document::modelChanged, this, [this](ModelId, int what) {
+  connect(&doc, &Document::modelChanged, this, [this](ModelId id, int what) {
     if (what & ChangedData) crossSection_->setBounds(studio_.document().bounds(false));
+    if ((what & ChangedData) && id == info_->slicesBox()->model()) {
+      const Model* m = studio_.document().model(id);
+      info_->slicesBox()->setImage(id, m ? m->data.get<ImageVolume>() : nullptr, viewport_->imageSlices(id));
+    }
   });
+  connect(info_->slicesBox(), &ImageSlicesBox::slicesChanged, viewport_, &Viewport::setImageSlices);
   connect(&doc, &Document::historyTrimmed, this, [this](int n, qint64 bytes) {
     studio_.log().info(tr("History: %n oldest step(s) dropped to stay within the memory budget (%1 MB freed)", nullptr, n)
                            .arg(double(bytes) / 1e6, 0, 'f', 1));
@@ -498,6 +504,7 @@ void MainWindow::setCurrentModel(ModelId id) {
   panel_->setCurrentModel(id);
   quality_->setModel(m && m->data.kind() == DataKind::Selection ? surface : id);
   info_->setModel(id);
+  info_->slicesBox()->setImage(id, m ? m->data.get<ImageVolume>() : nullptr, viewport_->imageSlices(id));
   viewport_->setSelectionTarget(surface);
   current_ = surface;
   if (const Model* s = studio_.document().model(surface)) {

@@ -3,6 +3,9 @@
 #include "quality/ColorMap.h"
 #include "quality/QualityReport.h"
 #include "viewport/SceneMaterials.h"
+#include "viewport/SliceView.h"
+
+#include <bimesh/image/ImageVolume.h>
 
 #include <bimesh/mesh/SurfaceMesh.h>
 
@@ -88,6 +91,12 @@ void ModelView::update(const State& s) {
   if (dataChanged || old.preview != s.preview) buildOverlay(preview_, s.preview, previewGeneration_);
   if (dataChanged || old.highlight != s.highlight) buildOverlay(highlight_, s.highlight, highlightGeneration_);
   if (dataChanged) setLines(box_, boxLines(s.data.bounds()));
+  if (auto image = s.data.get<ImageVolume>()) {
+    if (!slices_) slices_ = std::make_unique<SliceView>(root_, materials_);
+    slices_->update(std::move(image), s.slices, s.visible);
+  } else if (slices_) {
+    slices_->update(nullptr, s.slices, false);
+  }
 
   SceneMaterials::setColor(faces_.material, s.color);
   SceneMaterials::setColor(soup_.material, s.color);

@@ -1,6 +1,6 @@
 #pragma once
 // The Qt3D entities of one model: faces, edges, points, its face selection, highlighted
-// elements and bounding box. Geometry is built in a worker thread from immutable data; only
+// elements and bounding box; an image's slices. Geometry is built in a worker thread from immutable data; only
 // the newest build is applied. Included only by the viewport's sources.
 
 #include "document/Model.h"
@@ -28,6 +28,7 @@ class QMaterial;
 namespace bimesh::studio {
 
 class SceneMaterials;
+class SliceView;
 struct QualityReport;
 
 // The GPU side of one drawable: a geometry created once whose buffers are refilled. Geometry
@@ -70,6 +71,7 @@ public:
     Data selection;                                // a FaceSelection of this surface
     std::vector<std::int32_t> preview;             // faces being brushed, not yet selected
     std::vector<std::int32_t> highlight;           // elements picked in the histogram
+    ImageSlices slices;                            // where an image is sliced
   };
 
   ModelView(Qt3DCore::QEntity* sceneRoot, Qt3DCore::QEntity* overlayRoot, SceneMaterials& materials,
@@ -110,6 +112,7 @@ private:
   Qt3DCore::QEntity* root_;
   Qt3DCore::QEntity* overlayRoot_;
   Piece faces_, soup_, edges_, points_, selection_, preview_, highlight_, box_;
+  std::unique_ptr<SliceView> slices_;  // made for images only
   State state_;
   bool haveEdges_ = false;
   bool first_ = true;

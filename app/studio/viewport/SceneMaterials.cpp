@@ -88,6 +88,33 @@ void main() {
 }
 )";
 
+const char* const kSliceVertex = R"(#version 330 core
+in vec3 vertexPosition;
+in vec2 vertexTexCoord;
+out vec3 worldPosition;
+out vec2 texCoord;
+uniform mat4 modelMatrix;
+uniform mat4 modelViewProjection;
+void main() {
+  worldPosition = (modelMatrix * vec4(vertexPosition, 1.0)).xyz;
+  texCoord = vertexTexCoord;
+  gl_Position = modelViewProjection * vec4(vertexPosition, 1.0);
+}
+)";
+
+const char* const kSliceFragment = R"(#version 330 core
+in vec3 worldPosition;
+in vec2 texCoord;
+out vec4 fragColor;
+uniform sampler2D sliceTexture;
+uniform vec4 clipPlane;
+uniform float clipEnabled;
+void main() {
+  if (clipEnabled > 0.5 && dot(clipPlane.xyz, worldPosition) < clipPlane.w) discard;
+  fragColor = vec4(texture(sliceTexture, texCoord).rrr, 1.0);
+}
+)";
+
 const char* const kBackgroundVertex = R"(#version 330 core
 in vec3 vertexPosition;
 out float height;
@@ -157,8 +184,9 @@ SceneMaterials::SceneMaterials(Qt3DCore::QNode* parent) {
   effects_[int(Kind::Lines)] = makeEffect(parent, kFlatVertex, kFlatFragment, {depth(QDepthTest::LessOrEqual)});
   effects_[int(Kind::Points)] = makeEffect(parent, kFlatVertex, kFlatFragment, {depth(QDepthTest::LessOrEqual), points});
   effects_[int(Kind::Background)] = makeEffect(parent, kBackgroundVertex, kBackgroundFragment, {depth(QDepthTest::Always), new QNoDepthMask});
-  for (int k = 0; k < 4; ++k) {
-    QEffect* e = effects_[k];
+  effects_[int(Kind::Slice)] = makeEffect(parent, kSliceVertex, kSliceFragment, {depth(QDepthTest::Less), twoSided()});
+  for (Kind k : {Kind::Surface, Kind::Overlay, Kind::Lines, Kind::Points, Kind::Slice}) {
+    QEffect* e = effects_[int(k)];
     auto* plane = new QParameter(QStringLiteral("clipPlane"), QVector4D(1, 0, 0, 0), e);
     auto* flat = new QParameter(QStringLiteral("flatShading"), 1.0f, e);
     e->addParameter(plane);

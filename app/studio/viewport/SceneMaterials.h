@@ -1,7 +1,7 @@
 #pragma once
 // The viewport's shaders and materials (Qt3D, OpenGL 3.3 core): lit triangles with headlight,
-// two-sided lighting, flat shading per pixel and a clip plane; unlit lines and points; the
-// gradient background. Included only by the viewport's sources.
+// two-sided lighting, flat shading per pixel and a clip plane; unlit lines and points; textured
+// grey slices; the gradient background. Included only by the viewport's sources.
 
 #include "viewport/ViewOptions.h"
 
@@ -24,7 +24,8 @@ namespace bimesh::studio {
 
 class SceneMaterials {
 public:
-  enum class Kind { Surface, Overlay, Lines, Points, Background };
+  // Slice: unlit grey from a texture (the slices through an image), clipped like the rest.
+  enum class Kind { Surface, Overlay, Lines, Points, Background, Slice };
   enum ColorMode { Base = 0, Tinted = 1, PerVertex = 2 };
   explicit SceneMaterials(Qt3DCore::QNode* parent);
 
@@ -40,7 +41,7 @@ public:
   void setBackground(const QColor& top, const QColor& bottom);
 
 private:
-  Qt3DRender::QEffect* effects_[5];
+  Qt3DRender::QEffect* effects_[6];
   QList<Qt3DRender::QParameter*> clipPlane_, flat_;
   QList<QPointer<Qt3DRender::QMaterial>> materials_;
   QSet<Qt3DRender::QMaterial*> exempt_;

@@ -1,7 +1,9 @@
 #pragma once
-// How the viewport draws models: display mode, shading, cross-section.
+// How the viewport draws models: display mode, shading, cross-section, slices of images.
 
 #include <bimesh/core/Geometry.h>
+
+#include <array>
 
 namespace bimesh::studio {
 
@@ -19,6 +21,13 @@ struct ClipPlane {
     return enabled == o.enabled && normal == o.normal && offset == o.offset && cells == o.cells;
   }
   bool keeps(const Vec3& p) const { return normal.dot(p) >= offset; }
+};
+
+// The three orthogonal slices an image is shown by: a voxel index per axis (-1: the middle).
+struct ImageSlices {
+  std::array<int, 3> index{-1, -1, -1};
+  bool visible = true;
+  bool operator==(const ImageSlices&) const = default;
 };
 
 }  // namespace bimesh::studio

@@ -89,6 +89,7 @@ struct Viewport::Private {
   ClipPlane clip;
   ModelId highlightModel = 0;
   std::vector<std::int32_t> highlight;
+  std::map<ModelId, ImageSlices> slices;
 
   CameraState camera;
   bool cameraPlaced = false;
@@ -210,6 +211,7 @@ struct Viewport::Private {
       if (const Model* cm = doc.model(c); cm && cm->data.kind() == DataKind::Selection) s.selection = cm->data;
     if (m.id == selectionTarget) s.preview.assign(brushed.begin(), brushed.end());
     if (m.id == highlightModel) s.highlight = highlight;
+    if (auto it = slices.find(m.id); it != slices.end()) s.slices = it->second;
     return s;
   }
 
@@ -356,6 +358,7 @@ Viewport::Viewport(Document& doc, QualityCache& quality, QWidget* parent)
   connect(&doc, &Document::cleared, this, [this] {
     for (auto& [id, v] : d->views) delete v;
     d->views.clear();
+    d->slices.clear();
     d->cameraPlaced = false;
   });
   connect(&quality, &QualityCache::ready, this, [this] {
@@ -440,6 +443,17 @@ void Viewport::zoomView(double factor) {
 void Viewport::fitToView() {
   d->camera = fitBox(d->camera, d->sceneBounds(), d->aspect());
   d->applyCamera();
+}
+
+ImageSlices Viewport::imageSlices(ModelId image) const {
+  auto it = d->slices.find(image);
+  return it == d->slices.end() ? ImageSlices{} : it->second;
+}
+
+void Viewport::setImageSlices(ModelId image, const ImageSlices& slices) {
+  if (imageSlices(image) == slices) return;
+  d->slices[image] = slices;
+  d->refresh(image);
 }
 
 void Viewport::setHighlight(ModelId model, std::vector<std::int32_t> elements) {

@@ -1,7 +1,7 @@
 #pragma once
 // The central 3D view (Qt3D in a window container): every visible model, in points / edges /
 // faces / faces+edges, flat or smooth, with bounding boxes, a cross-section, quality colours,
-// histogram highlights and face selections; standard views, fit, and ParaView-like mouse
+// histogram highlights and face selections, images as three orthogonal grey slices; standard views, fit, and ParaView-like mouse
 // navigation (left: rotate, middle or Shift+left: pan, right or wheel: zoom, Ctrl+left: zoom to
 // a rectangle, double-click: centre on the point). Qt3D stays inside the .cpp files.
 
@@ -53,6 +53,10 @@ public:
   Vec3 viewCenter() const;
   // Looks along a direction at the whole scene, e.g. straight at a cross-section's cut face.
   void lookAlong(const Vec3& forward);
+
+  // Where an image model is sliced (three orthogonal slices, through its middle at first).
+  ImageSlices imageSlices(ModelId image) const;
+  void setImageSlices(ModelId image, const ImageSlices& slices);
 
   // Elements (faces or tets) of a model drawn on top in a highlight colour.
   void setHighlight(ModelId model, std::vector<std::int32_t> elements);
