@@ -185,6 +185,20 @@ TEST(MolecularSurface, SurfacesHaveGoodAngles) {
   }
 }
 
+// The accessible surface's creases are followed by vertices on the circles where the grown
+// atoms meet; the remeshing along them must not leave slivers there.
+TEST(MolecularSurface, AccessibleSurfacesHaveGoodAnglesAlongTheirCreases) {
+  for (const auto& [name, atoms] : {std::pair{"2 atoms", kTwo}, std::pair{"3 atoms in a chain", kChain},
+                                    std::pair{"3 atoms, triple overlap", kTriangle}}) {
+    SCOPED_TRACE(name);
+    for (double spacing : {0.3, 0.5}) {
+      const SurfaceQuality q = check(surface(atoms, MolecularSurfaceKind::SolventAccessible, spacing).mesh);
+      EXPECT_GE(q.minAngle, 25.0) << spacing;
+      EXPECT_LE(q.maxAngle, 120.0) << spacing;
+    }
+  }
+}
+
 TEST(MolecularSurface, CavitiesCanBeLeftOut) {
   // A shell of atoms on a sphere of radius 9 Å, too dense for the probe to get inside.
   std::vector<Sphere> shell;
@@ -271,6 +285,14 @@ TEST(MolecularSurface, EveryMoleculeOfSharedDataGivesClosedSurfaces) {
       if (kind == MolecularSurfaceKind::SolventExcluded) {
         EXPECT_GE(q.minAngle, 25.0);
         EXPECT_LE(q.maxAngle, 120.0);
+      }
+      // Along the accessible surface's creases a few slivers are left (where crease circles meet
+      // at small angles, and at crevices finer than the grid), not one in a hundred.
+      if (kind == MolecularSurfaceKind::SolventAccessible) {
+        std::int64_t slivers = 0;
+        for (int bin = 0; bin < 20; ++bin) slivers += q.minAngleHistogram.counts.at(std::size_t(bin));
+        std::printf("SAS of %s: %lld of %zu triangles below 20 deg\n", name, (long long)slivers, q.triangles);
+        EXPECT_LT(double(slivers), 0.01 * double(q.triangles));
       }
     }
   }

@@ -6,6 +6,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <optional>
 
 namespace bimesh::molecule {
 namespace {
@@ -15,6 +16,12 @@ using Spheres = std::array<std::int32_t, 3>;
 
 // Per vertex, as a mesh property so that it follows the vertices through garbage collection.
 using PatchProperty = OpenMesh::VPropHandleT<Spheres>;
+
+// Sphere indices ascending, the -1s last, so that equal patches compare equal.
+Spheres sortedSpheres(Spheres s) {
+  std::sort(s.begin(), s.end(), [](std::int32_t x, std::int32_t y) { return y < 0 ? x >= 0 : x >= 0 && x < y; });
+  return s;
+}
 
 int count(const Spheres& s) { return int(std::count_if(s.begin(), s.end(), [](std::int32_t x) { return x >= 0; })); }
 
@@ -86,7 +93,16 @@ std::size_t splitAcrossCreases(SurfaceMesh& mesh, const SphereUnion& surface, do
       for (std::int32_t x : mesh.property(on, a))
         for (std::int32_t y : mesh.property(on, b))
           if (x >= 0 && y >= 0) {
-            const SphereUnion::Nearest c = surface.nearestOnCrease(middle, std::uint32_t(x), std::uint32_t(y));
+            // From where the edge crosses the plane of the spheres' circle, the circle's nearest
+            // point is straight above the edge: a split there does not fold to one side.
+            const Sphere& sx = surface.spheres()[std::size_t(x)];
+            const Sphere& sy = surface.spheres()[std::size_t(y)];
+            auto power = [&](const Vec3& p) {
+              return (p - sx.center).squaredNorm() - sx.radius * sx.radius - (p - sy.center).squaredNorm() + sy.radius * sy.radius;
+            };
+            const double fa = power(pa), fb = power(pb);
+            const Vec3 crossing = fa * fb < 0 ? Vec3(pa + (fa / (fa - fb)) * (pb - pa)) : middle;
+            const SphereUnion::Nearest c = surface.nearestOnCrease(crossing, std::uint32_t(x), std::uint32_t(y));
             if (c.distance < n.distance) n = c;
           }
       const double length = (pa - pb).norm();
@@ -99,13 +115,13 @@ std::size_t splitAcrossCreases(SurfaceMesh& mesh, const SphereUnion& surface, do
         const auto end = nearA ? a : b;
         if (count(mesh.property(on, end)) == 1 && moveKeepsFan(mesh, end, n.point)) {
           mesh.set_point(end, SurfaceMesh::toPoint(n.point));
-          mesh.property(on, end) = n.spheres;
+          mesh.property(on, end) = sortedSpheres(n.spheres);
           ++splits;
         }
         continue;
       }
       if (splitFolds(mesh, he, n.point)) continue;
-      mesh.property(on, mesh.split(e, SurfaceMesh::toPoint(n.point))) = n.spheres;
+      mesh.property(on, mesh.split(e, SurfaceMesh::toPoint(n.point))) = sortedSpheres(n.spheres);
       ++splits;
     }
   }
@@ -270,6 +286,366 @@ std::size_t relaxOnPatches(SurfaceMesh& mesh, const SphereUnion& surface, double
   return moves;
 }
 
+// ---- Remeshing with the creases as features ----
+// After the splits the vertices sit on the creases, but the triangles around them are whatever
+// the splits left (slivers next to every crease vertex). This remeshes the surface to the
+// target edge length the way isotropic remeshing does (split, collapse, flip, relax), with
+// every vertex kept on its own patch of the exact surface: sphere vertices on their sphere's
+// exposed part, crease vertices on their crease, corners where they are. Edges along a crease
+// (both ends on it) are features: never flipped, and collapsed only along the crease. Vertices
+// at crevices the grid did not resolve (an edge to a vertex on none of their spheres) stay:
+// moving or collapsing them loses the crevice's area.
+
+// The spheres a and b both lie on.
+Spheres commonOf(const Spheres& a, const Spheres& b) {
+  Spheres common = {-1, -1, -1};
+  int n = 0;
+  for (std::int32_t x : a)
+    if (x >= 0 && std::find(b.begin(), b.end(), x) != b.end()) common[n++] = x;
+  return common;
+}
+
+// min(smallest angle, largest angle's distance from 180 scaled so that 120 scores as 25): one
+// number for "how bad", 25 at both default bounds, 50 for an equilateral triangle.
+double score(const std::array<double, 3>& angles) {
+  const double smallest = std::min({angles[0], angles[1], angles[2]}), largest = std::max({angles[0], angles[1], angles[2]});
+  return std::min(smallest, (180 - largest) * (25.0 / 60.0));
+}
+
+class CreaseRemesher {
+public:
+  CreaseRemesher(SurfaceMesh& mesh, const SphereUnion& surface, PatchProperty on, double target)
+      : mesh_(mesh), surface_(surface), on_(on), target_(target) {}
+
+  CreaseReport run(int iterations) {
+    for (int it = 0; it < iterations; ++it) {
+      flipCrossing();
+      splitLong();
+      collapseShort();
+      flip(false);
+      relax(false);
+    }
+    for (int pass = 0; pass < 4; ++pass) {
+      const std::size_t before = report_.repairs;
+      flip(true);
+      collapseBad();
+      relax(true);
+      if (report_.repairs == before) break;
+    }
+    return report_;
+  }
+
+private:
+  using VH = SurfaceMesh::VertexHandle;
+  using HH = SurfaceMesh::HalfedgeHandle;
+
+  const Spheres& label(VH v) const { return mesh_.property(on_, v); }
+  Vec3 pos(VH v) const { return mesh_.position(v); }
+
+  // p moved onto the patch `s` names, or none (a corner does not move; a sphere point inside a
+  // neighbour is not on the surface).
+  std::optional<Vec3> place(const Spheres& s, const Vec3& p) const {
+    const int n = count(s);
+    if (n == 1) {
+      const Sphere& sphere = surface_.spheres()[std::size_t(s[0])];
+      const Vec3 d = p - sphere.center;
+      if (d.norm() < 1e-12) return std::nullopt;
+      const Vec3 q = sphere.center + (sphere.radius / d.norm()) * d;
+      if (!surface_.exposedOn(q, std::uint32_t(s[0]))) return std::nullopt;
+      return q;
+    }
+    if (n == 2) {
+      const SphereUnion::Nearest c = surface_.nearestOnCrease(p, std::uint32_t(s[0]), std::uint32_t(s[1]));
+      if (!c.found()) return std::nullopt;
+      return c.point;
+    }
+    return std::nullopt;
+  }
+
+  // Whether triangle (a, b, c) faces like `reference` and, when its corners share a sphere,
+  // away from that sphere's centre (the surface's outward side).
+  bool facesRight(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& reference, const Spheres& common) const {
+    const Vec3 n = (b - a).cross(c - a);
+    if (!(n.squaredNorm() > 1e-30) || n.dot(reference) <= 0) return false;
+    if (common[0] >= 0) {
+      const Vec3 out = (a + b + c) / 3 - surface_.spheres()[std::size_t(common[0])].center;
+      if (n.normalized().dot(out.normalized()) < 0.2) return false;
+    }
+    return true;
+  }
+
+  Spheres commonOf3(VH a, VH b, VH c) const { return commonOf(commonOf(label(a), label(b)), label(c)); }
+
+  // The triangles around v as (v, b, c) in order, with their normals.
+  struct Corner {
+    VH b, c;
+    Vec3 normal;
+  };
+  std::vector<Corner> fan(VH v) const {
+    std::vector<Corner> corners;
+    for (auto he : mesh_.voh_range(v)) {
+      if (mesh_.is_boundary(he)) continue;
+      const VH b = mesh_.to_vertex_handle(he), c = mesh_.to_vertex_handle(mesh_.next_halfedge_handle(he));
+      corners.push_back({b, c, (pos(b) - pos(v)).cross(pos(c) - pos(v))});
+    }
+    return corners;
+  }
+
+  // The worst score of v's fan with v at q, or -1 when a triangle would face wrongly.
+  double fanScore(VH v, const Vec3& q, const std::vector<Corner>& corners) const {
+    double worst = 180;
+    for (const Corner& k : corners) {
+      const Vec3 b = pos(k.b), c = pos(k.c);
+      if (!facesRight(q, b, c, k.normal, commonOf3(v, k.b, k.c))) return -1;
+      worst = std::min(worst, score(triangleAngles(q, b, c)));
+    }
+    return worst;
+  }
+
+  double currentFanScore(VH v) const {
+    double worst = 180;
+    for (const Corner& k : fan(v)) worst = std::min(worst, score(triangleAngles(pos(v), pos(k.b), pos(k.c))));
+    return worst;
+  }
+
+  // Whether v has an edge to a vertex on none of its spheres: it borders a crevice the mesh
+  // spans, whose shape moves would change.
+  bool bordersCrevice(VH v) const {
+    for (VH w : mesh_.vv_range(v))
+      if (!share(label(v), label(w))) return true;
+    return false;
+  }
+
+  bool isFeature(VH a, VH b) const { return count(commonOf(label(a), label(b))) >= 2; }
+
+  void splitLong() {
+    const double longEdge = 4.0 / 3.0 * target_;
+    std::vector<SurfaceMesh::EdgeHandle> edges;
+    for (auto e : mesh_.edges())
+      if (!mesh_.status(e).deleted() && mesh_.calc_edge_length(e) > longEdge) edges.push_back(e);
+    for (auto e : edges) {
+      const HH he = mesh_.halfedge_handle(e, 0), opposite = mesh_.opposite_halfedge_handle(he);
+      const VH a = mesh_.from_vertex_handle(he), b = mesh_.to_vertex_handle(he);
+      const VH c = mesh_.to_vertex_handle(mesh_.next_halfedge_handle(he)), d = mesh_.to_vertex_handle(mesh_.next_halfedge_handle(opposite));
+      if (c == d) continue;
+      Spheres common = commonOf(label(a), label(b));
+      if (count(common) == 0) continue;
+      if (count(common) == 3) common[2] = -1;
+      const Vec3 middle = 0.5 * (pos(a) + pos(b));
+      std::optional<Vec3> q = place(common, middle);
+      Spheres s = common;
+      if (!q) {
+        const SphereUnion::Nearest n = surface_.nearest(middle, target_);
+        if (!n.found()) continue;
+        q = n.point;
+        s = sortedSpheres(n.spheres);
+      }
+      // Every new edge must stay on one sphere, and the new vertex must not land on an end.
+      bool ok = true;
+      for (VH w : {a, b, c, d}) ok = ok && count(commonOf(s, label(w))) > 0 && (pos(w) - *q).norm() > 0.2 * target_;
+      if (!ok || splitFolds(mesh_, he, *q)) continue;
+      mesh_.property(on_, mesh_.split(e, SurfaceMesh::toPoint(*q))) = s;
+      ++report_.remeshSplits;
+    }
+  }
+
+  // Collapses a into b (a goes) to `to` when every triangle left keeps facing right and its
+  // edges stay shorter than maxEdge; `floor`: the worst score the new triangles may have.
+  bool tryCollapse(HH he, const Vec3& to, double maxEdge, double floor) {
+    if (!mesh_.is_collapse_ok(he)) return false;
+    const VH a = mesh_.from_vertex_handle(he), b = mesh_.to_vertex_handle(he);
+    const SurfaceMesh::FaceHandle gone1 = mesh_.face_handle(he), gone2 = mesh_.opposite_face_handle(he);
+    double worst = 180;
+    for (VH v : {a, b})
+      for (auto he2 : mesh_.voh_range(v)) {
+        const SurfaceMesh::FaceHandle f = mesh_.face_handle(he2);
+        if (!f.is_valid() || f == gone1 || f == gone2) continue;
+        const VH x = mesh_.to_vertex_handle(he2), y = mesh_.to_vertex_handle(mesh_.next_halfedge_handle(he2));
+        const Vec3 px = pos(x), py = pos(y);
+        const Vec3 reference = (px - pos(v)).cross(py - pos(v));
+        if ((px - to).norm() > maxEdge || (py - to).norm() > maxEdge) return false;
+        // With v gone into b, the corner's spheres are b's.
+        if (!facesRight(to, px, py, reference, commonOf(commonOf(label(b), label(x)), label(y)))) return false;
+        worst = std::min(worst, score(triangleAngles(to, px, py)));
+      }
+    if (worst < floor) return false;
+    mesh_.collapse(he);
+    mesh_.set_point(b, SurfaceMesh::toPoint(to));
+    return true;
+  }
+
+  // Where a collapse of a into b puts b: a vertex on a patch b lies on; the midpoint when both
+  // are on the same patch. None when a's spheres are not all b's (a would leave its patch).
+  std::optional<Vec3> collapseTarget(VH a, VH b) const {
+    if (!within(label(a), label(b)) || count(label(a)) == 0) return std::nullopt;
+    if (label(a) == label(b) && count(label(b)) < 3)
+      if (auto q = place(label(b), 0.5 * (pos(a) + pos(b)))) return q;
+    return pos(b);
+  }
+
+  void collapseShort() {
+    const double shortEdge = 0.8 * target_, longEdge = 4.0 / 3.0 * target_;
+    for (auto e : mesh_.edges()) {
+      if (mesh_.status(e).deleted() || mesh_.calc_edge_length(e) >= shortEdge) continue;
+      for (int side = 0; side < 2; ++side) {
+        const HH he = mesh_.halfedge_handle(e, side);
+        const VH a = mesh_.from_vertex_handle(he), b = mesh_.to_vertex_handle(he);
+        const auto to = collapseTarget(a, b);
+        if (!to || bordersCrevice(a)) continue;
+        const double before = std::min(currentFanScore(a), currentFanScore(b));
+        if (tryCollapse(he, *to, longEdge, std::min(before, 25.0))) {
+          ++report_.remeshCollapses;
+          break;
+        }
+      }
+    }
+    mesh_.garbage_collection();
+  }
+
+  int valenceOf(VH v) const { return int(mesh_.valence(v)); }
+
+  // Flips non-feature edges whose four corners share a sphere and whose new edge stays on one
+  // sphere without following a crease. forAngles: when the pair's worst score grows; else when
+  // the valences come nearer 6 and the worst score stays at least 25 (or does not drop).
+  void flip(bool forAngles) {
+    for (auto e : mesh_.edges()) {
+      if (mesh_.status(e).deleted() || !mesh_.is_flip_ok(e)) continue;
+      const HH he = mesh_.halfedge_handle(e, 0), opposite = mesh_.opposite_halfedge_handle(he);
+      const VH a = mesh_.from_vertex_handle(he), b = mesh_.to_vertex_handle(he);
+      const VH c = mesh_.to_vertex_handle(mesh_.next_halfedge_handle(he)), d = mesh_.to_vertex_handle(mesh_.next_halfedge_handle(opposite));
+      if (isFeature(a, b)) continue;
+      const Spheres cd = commonOf(label(c), label(d));
+      if (count(cd) != 1 || count(commonOf(commonOf(label(a), label(b)), cd)) == 0) continue;
+      const Vec3 pa = pos(a), pb = pos(b), pc = pos(c), pd = pos(d);
+      const double before = std::min(score(triangleAngles(pa, pb, pc)), score(triangleAngles(pb, pa, pd)));
+      const Vec3 reference = (pb - pa).cross(pc - pa) + (pa - pb).cross(pd - pb);
+      if (!facesRight(pc, pa, pd, reference, commonOf(cd, label(a))) || !facesRight(pd, pb, pc, reference, commonOf(cd, label(b))))
+        continue;
+      const double after = std::min(score(triangleAngles(pc, pa, pd)), score(triangleAngles(pd, pb, pc)));
+      bool take;
+      if (forAngles) {
+        take = after > before + 1e-6;
+      } else {
+        auto deviation = [](int valence) { return std::abs(valence - 6); };
+        const int now = deviation(valenceOf(a)) + deviation(valenceOf(b)) + deviation(valenceOf(c)) + deviation(valenceOf(d));
+        const int then = deviation(valenceOf(a) - 1) + deviation(valenceOf(b) - 1) + deviation(valenceOf(c) + 1) +
+                         deviation(valenceOf(d) + 1);
+        take = then < now && after >= std::min(before, 25.0);
+      }
+      if (!take) continue;
+      mesh_.flip(e);
+      if (forAngles) ++report_.repairs;
+      ++report_.remeshFlips;
+    }
+  }
+
+  // An edge between vertices on no common sphere cuts across the valley between them; where the
+  // other diagonal of its two triangles follows the crease (or stays on one sphere), it is flipped.
+  void flipCrossing() {
+    for (auto e : mesh_.edges()) {
+      if (mesh_.status(e).deleted() || !mesh_.is_flip_ok(e)) continue;
+      const HH he = mesh_.halfedge_handle(e, 0), opposite = mesh_.opposite_halfedge_handle(he);
+      const VH a = mesh_.from_vertex_handle(he), b = mesh_.to_vertex_handle(he);
+      const VH c = mesh_.to_vertex_handle(mesh_.next_halfedge_handle(he)), d = mesh_.to_vertex_handle(mesh_.next_halfedge_handle(opposite));
+      if (share(label(a), label(b)) || !share(label(c), label(d))) continue;
+      const Vec3 pa = pos(a), pb = pos(b), pc = pos(c), pd = pos(d);
+      const Vec3 reference = (pb - pa).cross(pc - pa) + (pa - pb).cross(pd - pb);
+      if (!facesRight(pc, pa, pd, reference, commonOf3(c, a, d)) || !facesRight(pd, pb, pc, reference, commonOf3(d, b, c)))
+        continue;
+      mesh_.flip(e);
+      ++report_.remeshFlips;
+    }
+  }
+
+  // Where relaxing moves v: the centroid of its neighbours on its sphere, or of its neighbours
+  // along its crease, on its patch.
+  std::optional<Vec3> relaxTarget(VH v) const {
+    const Spheres& s = label(v);
+    const int n = count(s);
+    if (n == 0 || n == 3) return std::nullopt;
+    Vec3 all = Vec3::Zero(), along = Vec3::Zero();
+    int nAll = 0, nAlong = 0;
+    for (VH w : mesh_.vv_range(v)) {
+      all += pos(w);
+      ++nAll;
+      if (n == 2 && within(s, label(w))) {
+        along += pos(w);
+        ++nAlong;
+      }
+    }
+    if (nAll == 0) return std::nullopt;
+    const Vec3 centroid = n == 2 && nAlong == 2 ? Vec3(along / 2) : Vec3(all / nAll);
+    return place(s, centroid);
+  }
+
+  // forAngles: only vertices of triangles outside the bounds, moved when their fan's worst score
+  // grows (the move tried at full and half length); else every vertex, when the fan's worst
+  // score stays at least 25 (or does not drop).
+  void relax(bool forAngles) {
+    for (VH v : mesh_.vertices()) {
+      if (mesh_.status(v).deleted()) continue;
+      const double before = currentFanScore(v);
+      if (forAngles && before >= 25) continue;
+      if (bordersCrevice(v)) continue;
+      const auto q = relaxTarget(v);
+      if (!q) continue;
+      const std::vector<Corner> corners = fan(v);
+      bool moved = false;
+      for (double share : {1.0, 0.5}) {
+        auto p = share == 1.0 ? q : place(label(v), pos(v) + share * (*q - pos(v)));
+        if (!p || (*p - pos(v)).norm() < 1e-9) continue;
+        const double after = fanScore(v, *p, corners);
+        if (forAngles ? after > before + 1e-6 : after >= std::min(before, 25.0)) {
+          mesh_.set_point(v, SurfaceMesh::toPoint(*p));
+          moved = true;
+          break;
+        }
+      }
+      if (moved) {
+        ++report_.remeshMoves;
+        if (forAngles) ++report_.repairs;
+      }
+    }
+  }
+
+  // Triangles outside the bounds: a collapse of one of their edges (within the patches) that
+  // makes the neighbourhood's worst score better.
+  void collapseBad() {
+    std::vector<SurfaceMesh::FaceHandle> bad;
+    for (auto f : mesh_.faces()) {
+      auto fv = mesh_.cfv_iter(f);
+      const Vec3 a = pos(*fv), b = pos(*++fv), c = pos(*++fv);
+      if (score(triangleAngles(a, b, c)) < 25) bad.push_back(f);
+    }
+    for (auto f : bad) {
+      if (mesh_.status(f).deleted()) continue;
+      bool done = false;
+      for (auto he : mesh_.fh_range(f)) {
+        if (done) break;
+        for (HH h : {HH(he), HH(mesh_.opposite_halfedge_handle(he))}) {
+          const VH a = mesh_.from_vertex_handle(h), b = mesh_.to_vertex_handle(h);
+          const auto to = collapseTarget(a, b);
+          if (!to) continue;
+          const double before = std::min(currentFanScore(a), currentFanScore(b));
+          if (tryCollapse(h, *to, 2 * target_, before + 1e-6)) {
+            ++report_.remeshCollapses;
+            ++report_.repairs;
+            done = true;
+            break;
+          }
+        }
+      }
+    }
+    mesh_.garbage_collection();
+  }
+
+  SurfaceMesh& mesh_;
+  const SphereUnion& surface_;
+  PatchProperty on_;
+  double target_;
+  CreaseReport report_;
+};
+
 }  // namespace
 
 CreaseReport followCreases(SurfaceMesh& mesh, const SphereUnion& surface, double h) {
@@ -277,7 +653,7 @@ CreaseReport followCreases(SurfaceMesh& mesh, const SphereUnion& surface, double
   mesh.add_property(on);
   tbb::parallel_for(std::size_t(0), mesh.n_vertices(), [&](std::size_t n) {
     const SurfaceMesh::VertexHandle v{int(n)};
-    mesh.property(on, v) = surface.nearest(mesh.position(v), 2 * h).spheres;
+    mesh.property(on, v) = sortedSpheres(surface.nearest(mesh.position(v), 2 * h).spheres);
   });
   CreaseReport report;
   report.splits = splitAcrossCreases(mesh, surface, h, on);
@@ -305,6 +681,12 @@ CreaseReport followCreases(SurfaceMesh& mesh, const SphereUnion& surface, double
   report.moves = relaxOnPatches(mesh, surface, h, on, ring, 4);
   report.flips = flipFlatCreaseTriangles(mesh, on);
   improveByFlips(mesh);
+  const CreaseReport remeshed = CreaseRemesher(mesh, surface, on, h).run(3);
+  report.remeshSplits = remeshed.remeshSplits;
+  report.remeshCollapses = remeshed.remeshCollapses;
+  report.remeshFlips = remeshed.remeshFlips;
+  report.remeshMoves = remeshed.remeshMoves;
+  report.repairs = remeshed.repairs;
   mesh.remove_property(on);
   return report;
 }

@@ -4,7 +4,9 @@
 // valley between them, and the area lost grows with the edge length (a first-order error, about
 // 2 % of a protein's area at 0.5 Å edges). Such edges are split where the two spheres meet, then
 // vertices are relaxed with each one kept on its own patch: on its sphere, on its crease, or
-// fixed where three spheres meet.
+// fixed where three spheres meet. Then the surface is remeshed to the edge length with the
+// creases as features (each vertex kept on its patch), and triangles outside the angle bounds
+// are repaired by flips, collapses and moves within the patches.
 
 #include "molecule/SphereUnion.h"
 
@@ -17,6 +19,9 @@ struct CreaseReport {
   std::size_t collapses = 0;  // vertices merged into a crease vertex next to them
   std::size_t moves = 0;      // relaxation moves taken
   std::size_t flips = 0;      // flat triangles along a crease flipped away
+  // The remeshing with the creases as features, after them:
+  std::size_t remeshSplits = 0, remeshCollapses = 0, remeshFlips = 0, remeshMoves = 0;
+  std::size_t repairs = 0;  // operations of its repair passes on triangles outside the bounds
 };
 
 // The mesh's vertices must lie on `surface` (projected); `h` is the mesh's edge length.

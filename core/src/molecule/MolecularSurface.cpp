@@ -431,6 +431,11 @@ MolecularSurfaceResult molecularSurface(const std::vector<Sphere>& atoms, const 
     metrics.set("creases.collapses", creases.collapses);
     metrics.set("creases.moves", creases.moves);
     metrics.set("creases.flips", creases.flips);
+    metrics.set("creases.remesh_splits", creases.remeshSplits);
+    metrics.set("creases.remesh_collapses", creases.remeshCollapses);
+    metrics.set("creases.remesh_flips", creases.remeshFlips);
+    metrics.set("creases.remesh_moves", creases.remeshMoves);
+    metrics.set("creases.repairs", creases.repairs);
     mesh.garbage_collection();
     timer.lap("creases");
   }
