@@ -3,9 +3,11 @@
 //   tet.generate: lattice and cutting throughput (tets per second) and peak memory per tet;
 //   tet.smooth: ODT vertex relocations per second, on one thread and on all.
 // Run from a Release build: build/bin/bimesh_bench_meshing [triangles]
+//   or build/bin/bimesh_bench_meshing TETS.vtu  (the ODT sweeps alone, on a given tet mesh)
 
 #include "support/TiledSurfaces.h"
 
+#include <bimesh/io/MeshIO.h>
 #include <bimesh/quality/Quality.h>
 #include <bimesh/remesh/Remesh.h>
 #include <bimesh/tet/TetGenerate.h>
@@ -18,6 +20,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <random>
 #include <string>
@@ -74,9 +77,36 @@ void printSeconds(const Metrics& m) {
     if (x.key.rfind("seconds.", 0) == 0) std::printf("    %-24s %8.2f s\n", x.key.c_str() + 8, std::get<double>(x.value));
 }
 
+void benchOdt(const TetMesh& mesh) {
+  std::printf("tet.smooth: ODT sweeps (no improvement pass), %zu tets\n", mesh.tets.size());
+  ProgressSink sink;
+  for (int threads : {1, 0}) {
+    std::unique_ptr<tbb::global_control> limit;
+    if (threads) limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, threads);
+    TetSmoothOptions so;
+    so.iterations = 5;
+    const TetSmoothResult r = smoothTets(mesh, so, Progress(sink));
+    std::printf("    %s: %.2f million relocations per second, %.2f million per processor second (%.0f tried, setup %.2f s); "
+                "min dihedral %.2f -> %.2f°\n",
+                threads ? "one thread" : "all threads", r.metrics.number("odt.relocations_per_second") / 1e6,
+                r.metrics.number("odt.relocations_per_cpu_second") / 1e6,
+                r.metrics.number("odt.relocations_tried"), r.metrics.number("odt.setup_seconds"),
+                r.metrics.number("before.tets.min_dihedral"), r.metrics.number("after.tets.min_dihedral"));
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc > 1 && std::filesystem::exists(argv[1])) {
+    const auto tets = readFile(argv[1]).data.get<TetMesh>();
+    if (!tets) {
+      std::fprintf(stderr, "%s holds no tetrahedra\n", argv[1]);
+      return 1;
+    }
+    benchOdt(*tets);
+    return 0;
+  }
   const int target = argc > 1 ? std::atoi(argv[1]) : 1000000;
   const int points = 1000, slices = std::max(10, target / (2 * points));
   ProgressSink sink;
@@ -112,17 +142,6 @@ int main(int argc, char** argv) {
   std::printf("    peak memory: %.0f MB, %.0f MB above the start (%.0f bytes per output tet)\n", peak, peak - before,
               (peak - before) * 1048576.0 / tetCount);
 
-  std::printf("tet.smooth: ODT sweeps (no improvement pass)\n");
-  for (int threads : {1, 0}) {
-    std::unique_ptr<tbb::global_control> limit;
-    if (threads) limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, threads);
-    TetSmoothOptions so;
-    so.iterations = 5;
-    const TetSmoothResult r = smoothTets(tets.mesh, so, Progress(sink));
-    std::printf("    %s: %.2f million relocations per second (%.0f tried, setup %.2f s); min dihedral %.2f -> %.2f°\n",
-                threads ? "one thread" : "all threads", r.metrics.number("odt.relocations_per_second") / 1e6,
-                r.metrics.number("odt.relocations_tried"), r.metrics.number("odt.setup_seconds"),
-                r.metrics.number("before.tets.min_dihedral"), r.metrics.number("after.tets.min_dihedral"));
-  }
+  benchOdt(tets.mesh);
   return 0;
 }

@@ -1,5 +1,6 @@
 #include <bimesh/core/Error.h>
 #include <bimesh/geometry/SurfaceDistance.h>
+#include <bimesh/geometry/TriangleBvh.h>
 #include <bimesh/quality/Quality.h>
 #include <bimesh/tet/TetSmooth.h>
 
@@ -10,6 +11,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <map>
 #include <unordered_map>
 
@@ -42,6 +44,29 @@ void dihedralCosines(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d,
     r.maxCos = std::max(r.maxCos, c);
     r.minCos = std::min(r.minCos, c);
   }
+}
+
+// The sweeps compare dihedral cosines only with each other, so they keep them as c·|c|, which
+// orders the same as c and needs no square root: for a tet (x, a, b, c) of a star, its extreme
+// keys, or false when it is not clearly positive. Only the three faces at x need cross products
+// (the fourth face's area vector is minus their sum).
+bool starTetKeys(const Vec3& x, const Vec3& a, const Vec3& b, const Vec3& c, CosRange& r) {
+  const Vec3 A = a - x, B = b - x, C = c - x;
+  const Vec3 n[4] = {-(C.cross(B) + A.cross(C) + B.cross(A)), C.cross(B), A.cross(C), B.cross(A)};
+  const double volume6 = -A.dot(n[1]);
+  const double len = std::max({A.squaredNorm(), B.squaredNorm(), C.squaredNorm()});
+  // The volume above 1e-12 of the longest edge's cube.
+  if (!(volume6 > 0) || !(volume6 * volume6 > 36e-24 * len * len * len)) return false;
+  double inverse[4];
+  for (int i = 0; i < 4; ++i) inverse[i] = 1.0 / n[i].squaredNorm();
+  static constexpr int kPairs[6][2] = {{2, 3}, {1, 3}, {1, 2}, {0, 3}, {0, 2}, {0, 1}};
+  for (const auto& p : kPairs) {
+    const double d = -n[p[0]].dot(n[p[1]]);
+    const double key = d * std::abs(d) * inverse[p[0]] * inverse[p[1]];
+    r.maxCos = std::max(r.maxCos, key);
+    r.minCos = std::min(r.minCos, key);
+  }
+  return true;
 }
 
 std::uint64_t faceKey(std::int32_t a, std::int32_t b, std::int32_t c) {
@@ -315,49 +340,46 @@ SweepStars sweepStars(const WorkMesh& w) {
   tbb::parallel_for(std::size_t(0), w.tets.size(), [&](std::size_t t) {
     if (!w.alive[t]) return;
     const Tet& k = w.tets[t];
-    dihedralCosines(w.points[k[0]], w.points[k[1]], w.points[k[2]], w.points[k[3]], s.quality[t]);
+    CosRange r;
+    // A tet too flat for the validity test counts as the worst there is: any valid place of its
+    // vertices is better.
+    if (!starTetKeys(w.points[k[0]], w.points[k[1]], w.points[k[2]], w.points[k[3]], r)) r = {1.0, -1.0};
+    s.quality[t] = r;
   });
   return s;
 }
 
+// The extreme dihedral cosine keys (c·|c|) of a star, and which of its tets have them.
 struct StarQuality {
   bool valid = true;
   double maxCos = -1, minCos = 1;
+  std::size_t maxAt = 0, minAt = 0;
 };
 
-bool starIsValid(const WorkMesh& w, const Star& s, const Vec3& x) {
-  for (const auto& f : s) {
-    const Vec3 &a = w.points[f[0]], &b = w.points[f[1]], &c = w.points[f[2]];
-    const double vol = signedVolume(x, a, b, c);
-    const double len = std::max({(a - x).squaredNorm(), (b - x).squaredNorm(), (c - x).squaredNorm()});
-    if (!(vol > 1e-12 * len * std::sqrt(len))) return false;
-  }
-  return true;
-}
-
-// The star's quality with the vertex at x; with `perTet`, each tet's cosines as well. With a
-// `limit`, it gives up (valid = false) as soon as one tet falls outside the limit's cosines:
-// the checks of a refused move end early, and validity is tested first as it is cheaper.
+// The star's quality with the vertex at x; with `perTet`, each tet's keys as well. With a
+// `limit`, it gives up (valid = false) as soon as one tet falls outside the limit's keys, so the
+// checks of a refused move end early; the tets that set the limit's extremes go first, as a
+// refused move most likely fails on them.
 StarQuality starQuality(const WorkMesh& w, const Star& s, const Vec3& x, CosRange* perTet = nullptr,
                         const StarQuality* limit = nullptr) {
   StarQuality q;
-  if (!starIsValid(w, s, x)) {
-    q.valid = false;
-    return q;
-  }
-  std::size_t i = 0;
-  for (const auto& f : s) {
+  auto passes = [&](std::size_t i) {
+    const auto& f = s.faces[i];
     CosRange r;
-    dihedralCosines(x, w.points[f[0]], w.points[f[1]], w.points[f[2]], r);
-    if (limit && (r.maxCos > limit->maxCos || r.minCos < limit->minCos)) {
-      q.valid = false;
-      return q;
-    }
-    q.maxCos = std::max(q.maxCos, r.maxCos);
-    q.minCos = std::min(q.minCos, r.minCos);
+    if (!starTetKeys(x, w.points[f[0]], w.points[f[1]], w.points[f[2]], r) ||
+        (limit && (r.maxCos > limit->maxCos || r.minCos < limit->minCos)))
+      return false;
+    if (r.maxCos > q.maxCos) q.maxCos = r.maxCos, q.maxAt = i;
+    if (r.minCos < q.minCos) q.minCos = r.minCos, q.minAt = i;
     if (perTet) perTet[i] = r;
-    ++i;
-  }
+    return true;
+  };
+  const StarQuality refused{false, -1.0, 1.0};  // as a limit, this lets no move pass
+  const std::size_t first = limit ? limit->maxAt : 0, second = limit ? limit->minAt : 0;
+  if (s.size > first && !passes(first)) return refused;
+  if (second != first && s.size > second && !passes(second)) return refused;
+  for (std::size_t i = 0; i < s.size; ++i)
+    if (i != first && i != second && !passes(i)) return refused;
   return q;
 }
 
@@ -380,21 +402,6 @@ Vec3 closestOnSegment(const Vec3& p, const Vec3& a, const Vec3& b) {
   const Vec3 d = b - a;
   const double t = std::clamp((p - a).dot(d) / std::max(d.squaredNorm(), 1e-300), 0.0, 1.0);
   return a + t * d;
-}
-
-Vec3 closestOnTriangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
-  // Projection when inside, else the nearest edge point.
-  const Vec3 n = (b - a).cross(c - a);
-  const double nn = n.squaredNorm();
-  if (nn > 0) {
-    const Vec3 q = p - n * (n.dot(p - a) / nn);
-    const double u = (b - q).cross(c - q).dot(n), v = (c - q).cross(a - q).dot(n), w = (a - q).cross(b - q).dot(n);
-    if (u >= 0 && v >= 0 && w >= 0) return q;
-  }
-  Vec3 best = closestOnSegment(p, a, b);
-  for (const Vec3& q : {closestOnSegment(p, b, c), closestOnSegment(p, c, a)})
-    if ((q - p).squaredNorm() < (best - p).squaredNorm()) best = q;
-  return best;
 }
 
 // Boundary triangles at or above this smallest angle may get worse down to it.
@@ -441,7 +448,7 @@ public:
     double bestD = 1e300;
     for (std::int32_t f : b_.fan[v]) {
       const TetFace& t = b_.faces[f];
-      const Vec3 q = closestOnTriangle(x, b_.original[t[0]], b_.original[t[1]], b_.original[t[2]]);
+      const Vec3 q = closestPointOnTriangle(x, b_.original[t[0]], b_.original[t[1]], b_.original[t[2]]);
       const double d = (q - x).squaredNorm();
       if (d < bestD) {
         bestD = d;
@@ -451,10 +458,10 @@ public:
     return best;
   }
 
-  // The smallest angle of the boundary triangles around v with v at x: a boundary vertex may not
-  // spoil them, as a tet on a bad boundary triangle cannot be a good tet.
-  double fanMinAngle(std::int32_t v, const Vec3& x) const {
-    double largestCos = -1.0;  // of the smallest angle: one acos at the end, not one per corner
+  // The cosine of the smallest angle of the boundary triangles around v with v at x: a boundary
+  // vertex may not spoil them, as a tet on a bad boundary triangle cannot be a good tet.
+  double fanLargestCos(std::int32_t v, const Vec3& x) const {
+    double largestCos = -1.0;
     for (std::int32_t f : b_.fan[v]) {
       const TetFace& t = b_.faces[f];
       Vec3 p[3];
@@ -465,22 +472,28 @@ public:
         largestCos = std::max(largestCos, norms > 0 ? u.dot(w) / norms : 1.0);
       }
     }
-    return std::acos(std::clamp(largestCos, -1.0, 1.0)) * kDeg;
+    return largestCos;
   }
 
   // A boundary move keeps the fan's smallest angle above the floor (or at least not lower), and
   // the fan near where the vertex was: sliding off a ridge that is not a crease would cut it off.
-  bool fanAcceptable(std::int32_t v, const Vec3& x, double before) const {
-    if (fanMinAngle(v, x) < std::min(before, kBoundaryAngleFloor)) return false;
+  bool fanAcceptable(std::int32_t v, const Vec3& x, double largestCosBefore) const {
+    return fanAnglesAcceptable(v, x, largestCosBefore) && fanStaysNear(v, x);
+  }
+  bool fanAnglesAcceptable(std::int32_t v, const Vec3& x, double largestCosBefore) const {
+    static const double floorCos = std::cos(kBoundaryAngleFloor / kDeg);
+    return fanLargestCos(v, x) <= std::max(largestCosBefore, floorCos);
+  }
+  bool fanStaysNear(std::int32_t v, const Vec3& x) const {
     const Vec3& was = b_.original[v];
-    double nearest = 1e300;
+    const double limit = maxDeviation_ * maxDeviation_;
     for (std::int32_t f : b_.fan[v]) {
       const TetFace& t = b_.faces[f];
       Vec3 p[3];
       for (int k = 0; k < 3; ++k) p[k] = t[k] == v ? x : w_.points[t[k]];
-      nearest = std::min(nearest, (closestOnTriangle(was, p[0], p[1], p[2]) - was).squaredNorm());
+      if ((closestPointOnTriangle(was, p[0], p[1], p[2]) - was).squaredNorm() <= limit) return true;
     }
-    return nearest <= maxDeviation_ * maxDeviation_;
+    return false;
   }
 
   // The ODT target of vertex v (unvalidated); returns false when it has none.
@@ -494,11 +507,13 @@ public:
         double vol = 0;
         for (const auto& f : s) {
           const Vec3 &a = w_.points[f[0]], &b = w_.points[f[1]], &c = w_.points[f[2]];
-          // Area vector of the opposite face pointing into the tet (towards x0).
+          // Area vector of the opposite face pointing into the tet (towards x0); the tet's volume
+          // is a third of its height over it.
           Vec3 area = 0.5 * (b - a).cross(c - a);
-          if (area.dot(x0 - a) < 0) area = -area;
+          const double height = area.dot(x0 - a);
+          if (height < 0) area = -area;
           num += area * ((a - x0).squaredNorm() + (b - x0).squaredNorm() + (c - x0).squaredNorm()) / 3.0;
-          vol += signedVolume(x0, a, b, c);
+          vol -= height / 3.0;
         }
         if (!(vol > 0)) return false;
         out = x0 - num / (2.0 * vol);
@@ -507,19 +522,23 @@ public:
       case VertexKind::Surface:
       case VertexKind::Crease: {
         if (!o_.moveBoundary) return false;
-        double size = 1e300;
         Vec3 areaSum = Vec3::Zero();
         for (const auto& f : s) {
           const Vec3 &a = w_.points[f[0]], &b = w_.points[f[1]], &c = w_.points[f[2]];
           Vec3 area = 0.5 * (b - a).cross(c - a);
           if (area.dot(x0 - a) < 0) area = -area;
           areaSum += area;
-          size = std::min({size, (a - x0).norm(), (b - x0).norm(), (c - x0).norm()});
         }
-        const double h = 0.1 * size;
-        if (!(h > 0) || areaSum.norm() == 0) return false;
-        const double e0 = odtEnergy(w_, s, x0, x0);
+        if (areaSum.norm() == 0) return false;
         if (b_.kind[v] == VertexKind::Crease) {
+          // Along the crease: the energy's parabola through three points a tenth of the
+          // shortest edge apart.
+          double size = 1e300;
+          for (const auto& f : s)
+            for (std::int32_t k : f) size = std::min(size, (w_.points[k] - x0).norm());
+          const double h = 0.1 * size;
+          if (!(h > 0)) return false;
+          const double e0 = odtEnergy(w_, s, x0, x0);
           const auto [a, c] = b_.creaseNeighbours[v];
           const Vec3 dir = (w_.points[c] - w_.points[a]).normalized();
           const double ep = odtEnergy(w_, s, x0, x0 + h * dir), em = odtEnergy(w_, s, x0, x0 - h * dir);
@@ -529,18 +548,32 @@ public:
           return true;
         }
         // The tangent plane: normal to the sum of the star's area vectors (then |star| does not
-        // change to first order, and the energy is exactly quadratic on it).
+        // change to first order, and the energy is exactly quadratic on it). With X = x - x0 and
+        // a face's corners v_k relative to x0, a tet's volume is (D - X·m)/6 (D = det(v0, v1, v2),
+        // m its face's doubled area vector) and the ODT integrand 0.15|X|² - 0.1 X·V + c
+        // (V = Σv_k, c = 0.2 Σ|v_k|² - 0.05|V|²): their products summed give the quadratic's
+        // terms in one pass (the cubic ones cancel on the plane).
         const Vec3 n = areaSum.normalized();
         const Vec3 su = n.unitOrthogonal(), sv = n.cross(su);
-        auto E = [&](double u, double vv) { return odtEnergy(w_, s, x0, x0 + u * su + vv * sv); };
-        const double eu = E(h, 0), eum = E(-h, 0), ev = E(0, h), evm = E(0, -h), euv = E(h, h);
-        const double a = (eu + eum - 2 * e0) / (2 * h * h), bb = (ev + evm - 2 * e0) / (2 * h * h);
-        const double d = (eu - eum) / (2 * h), e = (ev - evm) / (2 * h);
-        const double c = (euv - e0 - a * h * h - bb * h * h - d * h - e * h) / (h * h);
-        Eigen::Matrix2d H;
-        H << 2 * a, c, c, 2 * bb;
+        double volumes6 = 0;
+        Eigen::Matrix3d mixed = Eigen::Matrix3d::Zero();
+        Vec3 linear = Vec3::Zero();
+        for (const auto& f : s) {
+          const Vec3 v0 = w_.points[f[0]] - x0, v1 = w_.points[f[1]] - x0, v2 = w_.points[f[2]] - x0;
+          const Vec3 m = (v1 - v0).cross(v2 - v0);
+          const double D = v0.cross(v1).dot(v2);
+          const Vec3 V = v0 + v1 + v2;
+          const double c = 0.2 * (v0.squaredNorm() + v1.squaredNorm() + v2.squaredNorm()) - 0.05 * V.squaredNorm();
+          volumes6 += D;
+          mixed += m * V.transpose();
+          linear -= 0.1 * D * V + c * m;
+        }
+        const Eigen::Matrix3d M = 0.15 * volumes6 * Eigen::Matrix3d::Identity() + 0.05 * (mixed + mixed.transpose());
+        Eigen::Matrix<double, 3, 2> P;
+        P << su, sv;
+        const Eigen::Matrix2d H = 2.0 * P.transpose() * M * P;  // the energy's Hessian on the plane (times 6)
         if (!(H.determinant() > 0 && H(0, 0) > 0)) return false;
-        const Eigen::Vector2d uv = H.ldlt().solve(Eigen::Vector2d(-d, -e));
+        const Eigen::Vector2d uv = H.ldlt().solve(-(P.transpose() * linear));
         out = projectBack(v, x0 + uv.x() * su + uv.y() * sv);
         return true;
       }
@@ -561,10 +594,10 @@ public:
   bool relax(std::int32_t v, SweepStars& stars) {
     const Star s = stars.star(v);
     StarQuality before;
-    for (std::int32_t k = stars.offsets[v]; k < stars.offsets[v + 1]; ++k) {
-      const CosRange& r = stars.quality[stars.tetOf[k]];
-      before.maxCos = std::max(before.maxCos, r.maxCos);
-      before.minCos = std::min(before.minCos, r.minCos);
+    for (std::size_t i = 0; i < s.size; ++i) {
+      const CosRange& r = stars.quality[stars.tetOf[stars.offsets[v] + i]];
+      if (r.maxCos > before.maxCos) before.maxCos = r.maxCos, before.maxAt = i;
+      if (r.minCos < before.minCos) before.minCos = r.minCos, before.minAt = i;
     }
     thread_local std::vector<CosRange> perTet;
     perTet.resize(s.size);
@@ -579,16 +612,18 @@ private:
     if (s.empty() || !target(v, s, x) || !x.allFinite()) return false;
     const Vec3 x0 = w_.points[v];
     if ((x - x0).squaredNorm() == 0) return false;
-    StarQuality limit;
-    limit.maxCos = before.maxCos + 1e-12;
-    limit.minCos = before.minCos - 1e-12;
+    StarQuality limit = before;
+    limit.maxCos += 1e-12;
+    limit.minCos -= 1e-12;
     const bool onBoundary = b_.kind[v] != VertexKind::Inner;
-    const double fanBefore = onBoundary ? fanMinAngle(v, x0) : 0.0;
+    const double fanBefore = onBoundary ? fanLargestCos(v, x0) : 0.0;
     for (double step : {1.0, 0.5, 0.25}) {
       Vec3 y = x0 + step * (x - x0);
       if (step < 1.0 && onBoundary) y = projectBack(v, y);
-      if (onBoundary && !fanAcceptable(v, y, fanBefore)) continue;
+      // The cheap tests first.
+      if (onBoundary && !fanAnglesAcceptable(v, y, fanBefore)) continue;
       if (!starQuality(w_, s, y, perTet, o_.keepWorstAngles ? &limit : nullptr).valid) continue;
+      if (onBoundary && !fanStaysNear(v, y)) continue;
       w_.points[v] = y;
       return true;
     }
@@ -970,7 +1005,7 @@ private:
     Vec3 best = x0;
     double bestScore = worstAt(x0);
     const double start = bestScore;
-    const double fanBefore = kind != VertexKind::Inner ? smoother_.fanMinAngle(v, x0) : 0.0;
+    const double fanBefore = kind != VertexKind::Inner ? smoother_.fanLargestCos(v, x0) : 0.0;
     for (double step = 0.3 * size; step > 0.002 * size; step *= 0.5) {
       bool improved = true;
       for (int rounds = 0; improved && rounds < 10; ++rounds) {
@@ -1112,6 +1147,7 @@ TetSmoothResult smoothTets(const TetMesh& input, const TetSmoothOptions& o, cons
   SweepStars stars = sweepStars(work);
   result.metrics.set("odt.setup_seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - clock).count());
   clock = std::chrono::steady_clock::now();
+  const std::clock_t cpuStart = std::clock();
   // A vertex whose move was refused gets the same answer again until it or a neighbour moves,
   // so each sweep tries only the vertices whose star changed in the one before.
   std::vector<char> active(work.points.size(), 1), activeNext(work.points.size(), 0);
@@ -1149,6 +1185,9 @@ TetSmoothResult smoothTets(const TetMesh& input, const TetSmoothOptions& o, cons
   result.metrics.set("odt.relocations_tried", relocations);
   result.metrics.set("odt.moves", moved);
   result.metrics.set("odt.relocations_per_second", double(relocations) / std::max(1e-9, sweepSeconds));
+  // Per core: the sweeps' processor time over all threads (other programs' load does not count).
+  const double cpuSeconds = double(std::clock() - cpuStart) / CLOCKS_PER_SEC;
+  result.metrics.set("odt.relocations_per_cpu_second", double(relocations) / std::max(1e-9, cpuSeconds));
   if (o.iterations > 0) result.metrics.set("odt.worst_vertex_moves", raiseWorstTets(work, boundary, smoother, o, progress));
 
   if (o.improve) {
