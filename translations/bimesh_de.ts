@@ -2521,10 +2521,6 @@
         <translation>Zellen</translation>
     </message>
     <message>
-        <source>Grid cells along the longest side of the bounding box: finer captures thinner features and gives more triangles</source>
-        <translation>Gitterzellen entlang der längsten Seite des Begrenzungsquaders: feiner erfasst dünnere Strukturen und ergibt mehr Dreiecke</translation>
-    </message>
-    <message>
         <source>Cell size</source>
         <translation>Zellgröße</translation>
     </message>
@@ -2599,6 +2595,10 @@
     <message>
         <source>Report the Hausdorff distance to the input and the volume ratio</source>
         <translation>Den Hausdorff-Abstand zur Eingabe und das Volumenverhältnis melden</translation>
+    </message>
+    <message>
+        <source>Grid cells along the longest side of the bounding box: finer captures thinner features and gives more triangles. 0 chooses it from the input&apos;s thinnest walls and gaps between facing sheets, so that the grid neither perforates nor joins them (128 to 512)</source>
+        <translation>Gitterzellen entlang der längsten Seite des Begrenzungsquaders: feiner erfasst dünnere Strukturen und ergibt mehr Dreiecke. 0 wählt sie nach den dünnsten Wänden und Spalten zwischen einander zugewandten Flächen der Eingabe, sodass das Gitter sie weder durchlöchert noch verbindet (128 bis 512)</translation>
     </message>
 </context>
 <context>

@@ -1,5 +1,6 @@
 #include "RemeshPlugin.h"
 
+#include <bimesh/core/Error.h>
 #include <bimesh/remesh/Remesh.h>
 
 #include <QtGlobal>
@@ -27,12 +28,13 @@ public:
     info_.outputs = {
         {"surface", kinds(DataKind::Surface), QT_TRANSLATE_NOOP("surface.remesh", "Remeshed surface"), "", false}};
     info_.params = {
-        ParamSpec::integer("resolution", QT_TRANSLATE_NOOP("surface.remesh", "Resolution"), 128, 8, 1024)
+        ParamSpec::integer("resolution", QT_TRANSLATE_NOOP("surface.remesh", "Resolution"), 128, 0, 1024)
             .withUnit(QT_TRANSLATE_NOOP("surface.remesh", "cells"))
             .withHelp(QT_TRANSLATE_NOOP(
                 "surface.remesh",
                 "Grid cells along the longest side of the bounding box: finer captures thinner features "
-                "and gives more triangles")),
+                "and gives more triangles. 0 chooses it from the input's thinnest walls and gaps between "
+                "facing sheets, so that the grid neither perforates nor joins them (128 to 512)")),
         ParamSpec::length("cell_size", QT_TRANSLATE_NOOP("surface.remesh", "Cell size"), Length{0.0, false})
             .withHelp(QT_TRANSLATE_NOOP(
                 "surface.remesh",
@@ -82,6 +84,7 @@ public:
     auto input = inputs.require<SurfaceMesh>("surface");
     RemeshOptions o;
     o.resolution = int(params.getInt("resolution"));
+    if (o.resolution > 0 && o.resolution < 8) throw ParamError("resolution: 0 (automatic) or 8 to 1024 cells");
     o.cellSize = params.getLength("cell_size");
     o.delta = params.getReal("delta");
     o.smoothingIterations = int(params.getInt("smoothing_iterations"));

@@ -120,6 +120,55 @@ TEST(Remesh, FeaturesThinnerThanACellFailClearly) {
   }
 }
 
+bool logMentions(const RemeshResult& r, const std::string& text) {
+  for (const std::string& line : r.log)
+    if (line.find(text) != std::string::npos) return true;
+  return false;
+}
+
+TEST(Remesh, AutomaticResolutionKeepsATubeThinnerThanTheDefaultCell) {
+  // Tube 0.016 across on a ring 2.016 wide: a cell at 128 is 0.01575, and the tube falls apart.
+  const SurfaceMesh in = buildSurfaceMesh(test::torus(1.0, 0.008, 384, 16));
+  ProgressSink sink;
+  const RemeshResult coarse = remeshSurface(in, RemeshOptions{}, Progress(sink));
+  EXPECT_TRUE(logMentions(coarse, "walls or gaps between facing sheets")) << "no hint at the thin tube";
+  EXPECT_TRUE(logMentions(coarse, "the topology changed"));
+  RemeshOptions o;
+  o.resolution = 0;
+  const RemeshResult r = remeshSurface(in, o, Progress(sink));
+  EXPECT_GT(r.metrics.number("grid.resolution"), 128);
+  const TriangleArrays out = toArrays(r.mesh);
+  const SurfaceQuality q = analyzeSurface(out.points, out.triangles);
+  EXPECT_TRUE(q.closed && q.manifold);
+  EXPECT_EQ(q.components, 1u);
+  ASSERT_TRUE(q.genus);
+  EXPECT_EQ(*q.genus, 1);
+  EXPECT_GE(q.minAngle, 25.0);
+  EXPECT_LE(q.maxAngle, 120.0);
+  EXPECT_FALSE(logMentions(r, "the topology changed"));
+}
+
+// The GAMer myocardial membranes (genus 11) have walls down to 3.1 across, a third of a cell at
+// the default resolution: the grid perforates them (genus 62 at 128; 460 cells still gave 12,
+// 490 and 512 gave 11). Marching cubes alone decides the topology, so the improvement is skipped.
+TEST(Remesh, MyocardialMembranesGetAResolutionThatKeepsTheirWalls) {
+  const auto data = test::sharedData();
+  if (data.empty()) GTEST_SKIP() << "shared/data is not present";
+  const ReadResult read = readFile(data / "surface-bio/gamer_complex-myocardial-surfacemesh.off");
+  const SurfaceMesh& in = *read.data.get<SurfaceMesh>();
+  double thinnest = 0;
+  EXPECT_GE(automaticResolution(in, &thinnest), 490);
+  EXPECT_NEAR(thinnest, 3.12, 0.05);
+  RemeshOptions o;
+  o.improve = false;
+  o.smoothingIterations = 0;
+  ProgressSink sink;
+  const RemeshResult coarse = remeshSurface(in, o, Progress(sink));
+  EXPECT_DOUBLE_EQ(coarse.metrics.number("input.thinnest_sheet_distance"), thinnest);
+  EXPECT_TRUE(logMentions(coarse, "walls or gaps between facing sheets"));
+  EXPECT_TRUE(logMentions(coarse, "the topology changed: genus 11 ->"));
+}
+
 class RemeshSharedData : public ::testing::TestWithParam<std::tuple<const char*, std::int64_t>> {};
 
 TEST_P(RemeshSharedData, MeetsTheTargets) {

@@ -10,12 +10,71 @@
 #include "util/PhaseTimer.h"
 #include "util/UnionFind.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_reduce.h>
+
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace bimesh {
 namespace {
 
 using util::PhaseTimer;
+
+// A wall or gap this many cells thick keeps its topology on the grid (measured on the
+// contour-tiled myocardial membranes: walls 3.1 thick kept genus 11 from 1.33 cells across on,
+// opened extra handles at 1.04-1.25).
+constexpr double kCellsAcrossThinnest = 1.5;
+// The automatic resolution's range: the default's, up to what a few million triangles give.
+constexpr int kAutoResolutionMin = 128, kAutoResolutionMax = 512;
+
+// The thinnest wall or gap between facing sheets of the input, up to maxDistance (infinity when
+// there is none): rays from the triangles' centres along both normal directions. A hit counts
+// when the triangle hit shares no corner with the start and lies within about 45 degrees of
+// parallel to it; steeper hits are creases and sliver fans, which no grid merges or perforates.
+// Where triangles are far smaller than maxDistance, every k-th casts rays: about 9 rays per
+// maxDistance^2 of area still find every sheet a grid of that size sees.
+double thinnestSheetDistance(const TriangleArrays& s, const TriangleBvh& bvh, double maxDistance) {
+  const auto& P = s.points;
+  const auto& T = s.triangles;
+  auto unitNormal = [&](std::size_t f) -> Vec3 {
+    const Vec3 n = (P[T[f][1]] - P[T[f][0]]).cross(P[T[f][2]] - P[T[f][0]]);
+    const double len = n.norm();
+    return len > 0 ? Vec3(n / len) : Vec3::Zero();
+  };
+  double area = 0;
+  for (const Triangle& t : T) area += 0.5 * (P[t[1]] - P[t[0]]).cross(P[t[2]] - P[t[0]]).norm();
+  const double rays = 9.0 * area / (maxDistance * maxDistance);
+  const std::size_t stride = rays > 0 && rays < double(T.size()) ? std::size_t(double(T.size()) / rays) : 1;
+  const double offset = 1e-9 * maxDistance;
+  return tbb::parallel_reduce(
+      tbb::blocked_range<std::size_t>(0, (T.size() + stride - 1) / stride, 256), std::numeric_limits<double>::infinity(),
+      [&](const tbb::blocked_range<std::size_t>& r, double thinnest) {
+        for (std::size_t f = r.begin() * stride; f < r.end() * stride && f < T.size(); f += stride) {
+          const Vec3 n = unitNormal(f);
+          if (n.isZero()) continue;
+          const Vec3 centre = (P[T[f][0]] + P[T[f][1]] + P[T[f][2]]) / 3.0;
+          for (const Vec3& d : {n, Vec3(-n)}) {
+            const TriangleBvh::RayHit hit = bvh.firstHit(centre + offset * d, d, std::min(thinnest, maxDistance));
+            if (hit.triangle < 0 || std::abs(unitNormal(std::size_t(hit.triangle)).dot(n)) < 0.7) continue;
+            const Triangle& u = T[hit.triangle];
+            bool sharesCorner = false;
+            for (int i = 0; i < 3; ++i)
+              for (int j = 0; j < 3; ++j) sharesCorner |= T[f][i] == u[j];
+            if (!sharesCorner) thinnest = std::min(thinnest, hit.t + offset);
+          }
+        }
+        return thinnest;
+      },
+      [](double a, double b) { return std::min(a, b); });
+}
+
+// Cells along the longest side that put kCellsAcrossThinnest cells across the thinnest sheet
+// distance; 0 when there is none.
+int resolutionResolving(double longest, double thinnest) {
+  return std::isfinite(thinnest) && thinnest > 0 ? int(std::min(1e9, std::ceil(kCellsAcrossThinnest * longest / thinnest))) : 0;
+}
 
 // Holes of the input as read: the loops of its border edges (edges of one triangle), and the
 // length of the largest. Measured on the welded triangles, so non-manifold spots do not count.
@@ -112,6 +171,17 @@ TriangleArrays dropSmallParts(const TriangleArrays& a, double cell, bool keepLar
 
 }  // namespace
 
+int automaticResolution(const SurfaceMesh& input, double* thinnest) {
+  const TriangleArrays surface = toArrays(input, false);
+  const double longest = input.bounds().size().maxCoeff();
+  const double t = surface.triangles.empty() || !(longest > 0)
+                       ? std::numeric_limits<double>::infinity()
+                       : thinnestSheetDistance(surface, TriangleBvh(surface.points, surface.triangles),
+                                               kCellsAcrossThinnest * longest / kAutoResolutionMin);
+  if (thinnest) *thinnest = t;
+  return std::clamp(resolutionResolving(longest, t), kAutoResolutionMin, kAutoResolutionMax);
+}
+
 RemeshResult remeshSurface(const SurfaceMesh& input, const RemeshOptions& o, const Progress& progress) {
   RemeshResult result;
   Metrics& metrics = result.metrics;
@@ -122,7 +192,29 @@ RemeshResult remeshSurface(const SurfaceMesh& input, const RemeshOptions& o, con
   const BoundingBox box = input.bounds();
   const double longest = box.size().maxCoeff();
   if (!(longest > 0)) throw InputError("the surface is flat or a single point");
-  const double h = o.cellSize > 0 ? o.cellSize : longest / std::max(4, o.resolution);
+  // Walls and gaps thinner than about a cell may be perforated or bridged by the grid, which
+  // changes the topology: find the thinnest (within reach of the coarsest grid considered).
+  const TriangleBvh inputBvh(surface.points, surface.triangles);
+  const bool automatic = o.cellSize <= 0 && o.resolution == 0;
+  const double asked = o.cellSize > 0 ? o.cellSize : longest / std::max(automatic ? kAutoResolutionMin : 4, o.resolution);
+  const double thinnest = thinnestSheetDistance(surface, inputBvh, kCellsAcrossThinnest * asked);
+  const int resolving = resolutionResolving(longest, thinnest);
+  const double h = automatic ? longest / std::clamp(resolving, kAutoResolutionMin, kAutoResolutionMax) : asked;
+  if (std::isfinite(thinnest)) {
+    metrics.set("input.thinnest_sheet_distance", thinnest);
+    const std::string note = "walls or gaps between facing sheets of the input are down to " + std::to_string(thinnest) +
+                             " across (a cell is " + std::to_string(h) + "): ";
+    if (automatic && resolving > kAutoResolutionMax)
+      result.log.push_back(note + "resolving them needs " + std::to_string(resolving) + " cells; the automatic resolution stops at " +
+                           std::to_string(kAutoResolutionMax) + ", so the grid may open holes in such walls or join such sheets");
+    else if (!automatic && thinnest < kCellsAcrossThinnest * h)
+      result.log.push_back(note + "the grid may open holes in such walls or join such sheets, which changes the topology; " +
+                           (resolving <= 2048 ? "resolution " + std::to_string(resolving) + " resolves them (0 chooses the resolution " +
+                                                    "from them, up to " + std::to_string(kAutoResolutionMax) + ")"
+                                              : "no grid up to 2048 cells resolves them (such spots are often folds or "
+                                                "self-intersections of the input)"));
+  }
+  metrics.set("grid.resolution", int(std::lround(longest / h)));
   if (longest / h > 2048) throw ParamError("the cell size gives " + std::to_string(int(longest / h)) + " cells along the longest side (at most 2048)");
   const auto [loops, largestLoop] = holesOf(toArrays(input, true));
   metrics.set("input.triangles", input.n_faces());
@@ -197,7 +289,6 @@ RemeshResult remeshSurface(const SurfaceMesh& input, const RemeshOptions& o, con
     // Reach the input's sub-cell features (spikes, sharp rims) within 3/4 cell where the angle
     // bounds allow it.
     const std::vector<Vec3> samples = sampleSurface(surface, 100000, 7);
-    const TriangleBvh inputBvh(surface.points, surface.triangles);
     const FitReport fit = fitToPoints(mesh, samples, inputBvh, 0.75 * h, repair, &progress);
     metrics.set("fit.far_before", fit.farBefore);
     metrics.set("fit.far_after", fit.farAfter);
@@ -231,6 +322,9 @@ RemeshResult remeshSurface(const SurfaceMesh& input, const RemeshOptions& o, con
                            std::to_string(d.maxBtoA / h) + " cells from the result; raise the resolution to keep them");
     const SurfaceQuality in = analyzeSurface(surface.points, surface.triangles);
     if (in.closed && std::abs(in.volume) > 0) metrics.set("volume_ratio", q.volume / std::abs(in.volume));
+    if (in.genus && q.genus && (*in.genus != *q.genus || in.components != q.components))
+      result.log.push_back("the topology changed: genus " + std::to_string(*in.genus) + " -> " + std::to_string(*q.genus) +
+                           ", parts " + std::to_string(in.components) + " -> " + std::to_string(q.components));
   }
   timer.lap("measure");
   result.mesh = std::move(mesh);

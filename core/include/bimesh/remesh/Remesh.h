@@ -15,7 +15,8 @@
 namespace bimesh {
 
 struct RemeshOptions {
-  int resolution = 128;     // cells along the longest side of the bounding box
+  int resolution = 128;     // cells along the longest side of the bounding box; 0: automatic, from
+                            // the input's thinnest walls and gaps (128 to 512)
   double cellSize = 0;      // absolute cell size; overrides resolution when > 0
   double delta = 0.2;       // snap cut points closer than delta * cell to a node
   int smoothingIterations = 10;
@@ -32,6 +33,11 @@ struct RemeshResult {
   Metrics metrics;
   std::vector<std::string> log;
 };
+
+// What resolution = 0 chooses: 1.5 cells across the input's thinnest wall or gap between facing
+// sheets (rays along the triangle normals), 128 to 512 cells. `thinnest` gets that distance
+// when it is within reach of the 128-cell grid (infinity otherwise).
+int automaticResolution(const SurfaceMesh& input, double* thinnest = nullptr);
 
 // Throws InputError for an empty input and StageFailure when no surface results (everything
 // thinner than a cell, for instance).
