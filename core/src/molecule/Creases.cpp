@@ -509,30 +509,28 @@ private:
   // the valences come nearer 6 and the worst score stays at least 25 (or does not drop).
   void flip(bool forAngles) {
     for (auto e : mesh_.edges()) {
-      if (mesh_.status(e).deleted() || !mesh_.is_flip_ok(e)) continue;
+      if (mesh_.status(e).deleted() || mesh_.is_boundary(e)) continue;
       const HH he = mesh_.halfedge_handle(e, 0), opposite = mesh_.opposite_halfedge_handle(he);
       const VH a = mesh_.from_vertex_handle(he), b = mesh_.to_vertex_handle(he);
       const VH c = mesh_.to_vertex_handle(mesh_.next_halfedge_handle(he)), d = mesh_.to_vertex_handle(mesh_.next_halfedge_handle(opposite));
       if (isFeature(a, b)) continue;
       const Spheres cd = commonOf(label(c), label(d));
       if (count(cd) != 1 || count(commonOf(commonOf(label(a), label(b)), cd)) == 0) continue;
-      const Vec3 pa = pos(a), pb = pos(b), pc = pos(c), pd = pos(d);
-      const double before = std::min(score(triangleAngles(pa, pb, pc)), score(triangleAngles(pb, pa, pd)));
-      const Vec3 reference = (pb - pa).cross(pc - pa) + (pa - pb).cross(pd - pb);
-      if (!facesRight(pc, pa, pd, reference, commonOf(cd, label(a))) || !facesRight(pd, pb, pc, reference, commonOf(cd, label(b))))
-        continue;
-      const double after = std::min(score(triangleAngles(pc, pa, pd)), score(triangleAngles(pd, pb, pc)));
-      bool take;
-      if (forAngles) {
-        take = after > before + 1e-6;
-      } else {
+      if (!forAngles) {
         auto deviation = [](int valence) { return std::abs(valence - 6); };
         const int now = deviation(valenceOf(a)) + deviation(valenceOf(b)) + deviation(valenceOf(c)) + deviation(valenceOf(d));
         const int then = deviation(valenceOf(a) - 1) + deviation(valenceOf(b) - 1) + deviation(valenceOf(c) + 1) +
                          deviation(valenceOf(d) + 1);
-        take = then < now && after >= std::min(before, 25.0);
+        if (then >= now) continue;
       }
-      if (!take) continue;
+      const Vec3 pa = pos(a), pb = pos(b), pc = pos(c), pd = pos(d);
+      const Vec3 reference = (pb - pa).cross(pc - pa) + (pa - pb).cross(pd - pb);
+      if (!facesRight(pc, pa, pd, reference, commonOf(cd, label(a))) || !facesRight(pd, pb, pc, reference, commonOf(cd, label(b))))
+        continue;
+      const double before = std::min(score(triangleAngles(pa, pb, pc)), score(triangleAngles(pb, pa, pd)));
+      const double after = std::min(score(triangleAngles(pc, pa, pd)), score(triangleAngles(pd, pb, pc)));
+      if (forAngles ? after <= before + 1e-6 : after < std::min(before, 25.0)) continue;
+      if (!mesh_.is_flip_ok(e)) continue;
       mesh_.flip(e);
       if (forAngles) ++report_.repairs;
       ++report_.remeshFlips;
@@ -543,11 +541,11 @@ private:
   // other diagonal of its two triangles follows the crease (or stays on one sphere), it is flipped.
   void flipCrossing() {
     for (auto e : mesh_.edges()) {
-      if (mesh_.status(e).deleted() || !mesh_.is_flip_ok(e)) continue;
+      if (mesh_.status(e).deleted() || mesh_.is_boundary(e)) continue;
       const HH he = mesh_.halfedge_handle(e, 0), opposite = mesh_.opposite_halfedge_handle(he);
       const VH a = mesh_.from_vertex_handle(he), b = mesh_.to_vertex_handle(he);
       const VH c = mesh_.to_vertex_handle(mesh_.next_halfedge_handle(he)), d = mesh_.to_vertex_handle(mesh_.next_halfedge_handle(opposite));
-      if (share(label(a), label(b)) || !share(label(c), label(d))) continue;
+      if (share(label(a), label(b)) || !share(label(c), label(d)) || !mesh_.is_flip_ok(e)) continue;
       const Vec3 pa = pos(a), pb = pos(b), pc = pos(c), pd = pos(d);
       const Vec3 reference = (pb - pa).cross(pc - pa) + (pa - pb).cross(pd - pb);
       if (!facesRight(pc, pa, pd, reference, commonOf3(c, a, d)) || !facesRight(pd, pb, pc, reference, commonOf3(d, b, c)))
@@ -584,9 +582,9 @@ private:
   void relax(bool forAngles) {
     for (VH v : mesh_.vertices()) {
       if (mesh_.status(v).deleted()) continue;
+      if (!forAngles && bordersCrevice(v)) continue;
       const double before = currentFanScore(v);
       if (forAngles && before >= 25) continue;
-      if (bordersCrevice(v)) continue;
       const auto q = relaxTarget(v);
       if (!q) continue;
       const std::vector<Corner> corners = fan(v);
@@ -624,7 +622,9 @@ private:
         if (done) break;
         for (HH h : {HH(he), HH(mesh_.opposite_halfedge_handle(he))}) {
           const VH a = mesh_.from_vertex_handle(h), b = mesh_.to_vertex_handle(h);
-          const auto to = collapseTarget(a, b);
+          auto to = collapseTarget(a, b);
+          // Across a crevice the mesh does not follow anyway: a sphere vertex may go.
+          if (!to && !share(label(a), label(b)) && count(label(a)) == 1) to = pos(b);
           if (!to) continue;
           const double before = std::min(currentFanScore(a), currentFanScore(b));
           if (tryCollapse(h, *to, 2 * target_, before + 1e-6)) {
@@ -681,7 +681,7 @@ CreaseReport followCreases(SurfaceMesh& mesh, const SphereUnion& surface, double
   report.moves = relaxOnPatches(mesh, surface, h, on, ring, 4);
   report.flips = flipFlatCreaseTriangles(mesh, on);
   improveByFlips(mesh);
-  const CreaseReport remeshed = CreaseRemesher(mesh, surface, on, h).run(3);
+  const CreaseReport remeshed = CreaseRemesher(mesh, surface, on, h).run(2);
   report.remeshSplits = remeshed.remeshSplits;
   report.remeshCollapses = remeshed.remeshCollapses;
   report.remeshFlips = remeshed.remeshFlips;
