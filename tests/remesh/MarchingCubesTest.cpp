@@ -119,3 +119,51 @@ TEST(Snapping, IsIndependentOfTheThreadCount) {
   const TriangleArrays m = marchingCubes(a);
   EXPECT_EQ(*analyzeSurface(m.points, m.triangles).genus, 1);
 }
+
+// Snaps that would change the topology are refused and leave cut points close to their nodes,
+// hence slivers; spreading moves those nodes' values away from zero without changing a sign.
+TEST(Snapping, RefusedSnapsAreSpreadWithoutChangingASign) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1, 1);
+  auto closeCutNodes = [](const ScalarGrid& g) {
+    std::size_t n = 0;
+    for (int k = 1; k + 1 < g.nodes[2]; ++k)
+      for (int j = 1; j + 1 < g.nodes[1]; ++j)
+        for (int i = 1; i + 1 < g.nodes[0]; ++i) {
+          const float a = g.at(i, j, k);
+          if (a == 0.0f) continue;
+          const int nb[6][3] = {{-1, 0, 0}, {1, 0, 0}, {0, -1, 0}, {0, 1, 0}, {0, 0, -1}, {0, 0, 1}};
+          bool close = false;
+          for (const auto& d : nb) {
+            const float b = g.at(i + d[0], j + d[1], k + d[2]);
+            if ((b >= 0.0f) != (a >= 0.0f) && std::abs(a) / (std::abs(a) + std::abs(b)) < 0.2) close = true;
+          }
+          n += close;
+        }
+    return n;
+  };
+  std::size_t refusedInAll = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    ScalarGrid g = sample(10, 1.0, Vec3::Zero(), [&](const Vec3& p) {
+      const bool border = p.minCoeff() == 0 || p.maxCoeff() == 9;
+      return border ? -1.0 : u(rng) + 0.1;
+    });
+    refusedInAll += snapToNodes(g, 0.2).refused;
+    const ScalarGrid snapped = g;
+    const TriangleArrays before = marchingCubes(g);
+    const std::size_t closeBefore = closeCutNodes(g);
+    const std::size_t spread = spreadCloseCuts(g, 0.2);
+    EXPECT_LE(spread, closeBefore);
+    for (std::size_t n = 0; n < g.values.size(); ++n) {
+      ASSERT_EQ(g.values[n] >= 0.0f, snapped.values[n] >= 0.0f) << "trial " << trial;
+      ASSERT_EQ(g.values[n] == 0.0f, snapped.values[n] == 0.0f) << "trial " << trial;
+    }
+    if (closeBefore) EXPECT_LT(closeCutNodes(g), closeBefore) << "trial " << trial;
+    const TriangleArrays after = marchingCubes(g);
+    expectClosedManifold(after, "spread trial " + std::to_string(trial));
+    const SurfaceQuality qb = analyzeSurface(before.points, before.triangles), qa = analyzeSurface(after.points, after.triangles);
+    EXPECT_EQ(qa.euler, qb.euler) << "trial " << trial;
+    EXPECT_EQ(qa.components, qb.components) << "trial " << trial;
+  }
+  EXPECT_GT(refusedInAll, 0u) << "the fields should hold refused snaps";
+}

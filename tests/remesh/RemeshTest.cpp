@@ -169,6 +169,26 @@ TEST(Remesh, MyocardialMembranesGetAResolutionThatKeepsTheirWalls) {
   EXPECT_TRUE(logMentions(coarse, "the topology changed: genus 11 ->"));
 }
 
+// The contour-tiled dendrite d001 at 256 cells: a snap refused there (it would have pinched a
+// flap thinner than a cell) left cuts 0.013 and 0.018 of an edge from one node, a 1.22° triangle
+// that no flip, collapse or move could mend. Spreading those cuts keeps the angle bounds.
+TEST(Remesh, DendriteD001At256KeepsTheAngleBounds) {
+  const auto data = test::sharedData();
+  if (data.empty()) GTEST_SKIP() << "shared/data is not present";
+  const ReadResult read = readFile(data / "surface-bio/mesh_tools_d001_dendrite_volrover.obj");
+  RemeshOptions o;
+  o.resolution = 256;
+  o.measure = false;
+  ProgressSink sink;
+  const RemeshResult r = remeshSurface(*read.data.get<SurfaceMesh>(), o, Progress(sink));
+  EXPECT_GT(r.metrics.number("snap.spread"), 0);
+  const TriangleArrays out = toArrays(r.mesh);
+  const SurfaceQuality q = analyzeSurface(out.points, out.triangles);
+  EXPECT_TRUE(q.closed && q.manifold && q.consistentlyOriented);
+  EXPECT_GE(q.minAngle, 25.0);
+  EXPECT_LE(q.maxAngle, 120.0);
+}
+
 class RemeshSharedData : public ::testing::TestWithParam<std::tuple<const char*, std::int64_t>> {};
 
 TEST_P(RemeshSharedData, MeetsTheTargets) {

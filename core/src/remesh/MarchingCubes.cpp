@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <numeric>
 #include <set>
@@ -468,6 +469,43 @@ SnapReport snapToNodes(ScalarGrid& field, double delta, const Progress* progress
     report.refused += s == 2;
   }
   return report;
+}
+
+std::size_t spreadCloseCuts(ScalarGrid& field, double delta) {
+  const int nx = field.nodes[0], ny = field.nodes[1], nz = field.nodes[2];
+  if (nx < 3 || ny < 3 || nz < 3 || delta <= 0 || delta >= 0.5) return 0;
+  std::vector<std::uint32_t> classes[27];
+  for (int k = 1; k < nz - 1; ++k)
+    for (int j = 1; j < ny - 1; ++j)
+      for (int i = 1; i < nx - 1; ++i)
+        if (isCandidate(field, i, j, k, delta)) classes[(i % 3) + 3 * (j % 3) + 9 * (k % 3)].push_back(std::uint32_t(field.index(i, j, k)));
+  // A class's nodes are three apart: none reads another's value, so each class runs in parallel.
+  std::vector<char> moved(field.nodeCount(), 0);
+  const double grow = delta / (1 - delta) * 1.001, shrink = (1 - delta) / delta;
+  for (const auto& nodes : classes)
+    tbb::parallel_for(std::size_t(0), nodes.size(), [&](std::size_t n) {
+      const auto c = field.coords(nodes[n]);
+      float& value = field.values[nodes[n]];
+      const double fa = std::abs(double(value));
+      const bool in = value >= 0.0f;
+      // Cut t = |fa| / (|fa| + |fb|) on each crossing edge: at least delta needs |fa| >= lo,
+      // at most 1 - delta (no new sliver at the far node) needs |fa| <= hi.
+      double lo = 0, hi = std::numeric_limits<double>::infinity();
+      const int nb[6][3] = {{-1, 0, 0}, {1, 0, 0}, {0, -1, 0}, {0, 1, 0}, {0, 0, -1}, {0, 0, 1}};
+      for (const auto& d : nb) {
+        const float fb = field.at(c[0] + d[0], c[1] + d[1], c[2] + d[2]);
+        if ((fb >= 0.0f) == in || fb == 0.0f) continue;
+        lo = std::max(lo, grow * std::abs(double(fb)));
+        hi = std::min(hi, shrink * std::abs(double(fb)));
+      }
+      const double target = std::min(lo, hi);
+      if (!(target > fa)) return;
+      value = float(in ? target : -target);
+      moved[nodes[n]] = 1;
+    });
+  std::size_t count = 0;
+  for (char m : moved) count += m;
+  return count;
 }
 
 TriangleArrays marchingCubes(const ScalarGrid& field, const Progress* progress) {

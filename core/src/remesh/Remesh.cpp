@@ -250,6 +250,7 @@ RemeshResult remeshSurface(const SurfaceMesh& input, const RemeshOptions& o, con
   metrics.set("snap.candidates", snap.candidates);
   metrics.set("snap.snapped", snap.snapped);
   metrics.set("snap.refused", snap.refused);
+  metrics.set("snap.spread", spreadCloseCuts(field, o.delta));
   TriangleArrays mc = marchingCubes(field, &progress);
   field = {};
   std::size_t droppedParts = 0;

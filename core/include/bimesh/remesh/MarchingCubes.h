@@ -29,6 +29,12 @@ struct SnapReport {
 // and can be snapped safely. Deterministic for any number of threads.
 SnapReport snapToNodes(ScalarGrid& field, double delta, const Progress* progress = nullptr);
 
+// After snapToNodes: moves the value of every node that still has a cut point within delta
+// (its snap was refused) away from zero, sign kept, so that its cut points lie at least delta
+// along their edges (and at most 1 - delta). The signs, and so the topology, do not change; the
+// slivers of the close cuts go. Returns the number of nodes moved. Deterministic.
+std::size_t spreadCloseCuts(ScalarGrid& field, double delta);
+
 // Triangles of the surface f = 0 (inside: f >= 0), vertices welded: a cut point on a grid edge
 // becomes one vertex shared by the cubes around the edge, and a zero node one vertex.
 // Polygons are triangulated to maximise their smallest angle. Deterministic.
