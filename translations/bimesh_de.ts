@@ -2818,5 +2818,13 @@
         <source>With improvement, once the targets are met, tets are still raised towards this smallest dihedral (the 1st percentile reaches 30°), never at the targets&apos; cost; 0: only the targets (about half the time)</source>
         <translation>Mit Verbesserung werden Tetraeder, sobald die Ziele erreicht sind, weiter auf diesen kleinsten Diederwinkel angehoben (das 1. Perzentil erreicht 30°), nie auf Kosten der Ziele; 0: nur die Ziele (etwa die halbe Zeit)</translation>
     </message>
+    <message>
+        <source>Insert inner vertices</source>
+        <translation>Innere Knoten einfügen</translation>
+    </message>
+    <message>
+        <source>With improvement, a bad tet with all its vertices on the boundary (such as a flat cap) may get a new vertex inside; off: the vertices stay those of the input</source>
+        <translation>Mit Verbesserung darf ein schlechter Tetraeder, dessen Knoten alle auf dem Rand liegen (etwa eine flache Kappe), einen neuen Knoten im Inneren bekommen; aus: die Knoten bleiben die der Eingabe</translation>
+    </message>
 </context>
 </TS>

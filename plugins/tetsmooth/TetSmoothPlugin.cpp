@@ -55,6 +55,11 @@ public:
                                         "this smallest dihedral (the 1st percentile reaches 30°), never at the "
                                         "targets' cost; 0: only the targets (about half the time)"))
             .asAdvanced(),
+        ParamSpec::boolean("insert_vertices", QT_TRANSLATE_NOOP("tet.smooth", "Insert inner vertices"), true)
+            .withHelp(QT_TRANSLATE_NOOP("tet.smooth",
+                                        "With improvement, a bad tet with all its vertices on the boundary (such as a "
+                                        "flat cap) may get a new vertex inside; off: the vertices stay those of the input"))
+            .asAdvanced(),
         ParamSpec::real("feature_angle", QT_TRANSLATE_NOOP("tet.smooth", "Crease angle"), 40.0, 1.0, 180.0)
             .withUnit("°")
             .withHelp(QT_TRANSLATE_NOOP(
@@ -81,6 +86,7 @@ public:
     o.bulkMinAngle = params.getReal("bulk_min_angle");
     o.featureAngle = params.getReal("feature_angle");
     o.keepWorstAngles = params.getBool("keep_worst");
+    o.insertVertices = params.getBool("insert_vertices");
     TetSmoothResult r = smoothTets(*mesh, o, progress);
     StageOutput out;
     out.metrics = std::move(r.metrics);

@@ -139,6 +139,46 @@ TEST(TetSmooth, TakesAndImprovesATetGenMesh) {
             << "°, " << after.maxDihedral << "°]\n";
 }
 
+TEST(TetSmooth, InsertedVerticesFreeTheStuckTetsOfATetGenMesh) {
+  // TetGen -pq1.2 of the bundled t-tubule remeshed coarsely: its worst tets after the other
+  // improvements have all their vertices on the boundary; a new inner vertex frees them.
+  if (std::system("command -v tetgen > /dev/null 2>&1") != 0) GTEST_SKIP() << "tetgen is not installed";
+  ProgressSink sink;
+  const auto input = readFile(BIMESH_EXAMPLE_SURFACE).data.get<SurfaceMesh>();
+  ASSERT_TRUE(input);
+  RemeshOptions ro;
+  ro.resolution = 32;
+  const auto dir = test::scratchDir("tetgen-tt");
+  writeFile(dir / "tt.off", Data(std::make_shared<const SurfaceMesh>(remeshSurface(*input, ro, Progress(sink)).mesh)));
+  ASSERT_EQ(std::system(("cd " + dir.string() + " && tetgen -pq1.2 -Q tt.off > /dev/null").c_str()), 0);
+  const auto tets = readFile(dir / "tt.1.ele").data.get<TetMesh>();
+  ASSERT_TRUE(tets);
+  const TetMesh& m = *tets;
+  TetSmoothOptions o;
+  o.improve = true;
+  o.insertVertices = false;
+  const TetSmoothResult kept = smooth(m, o);
+  o.insertVertices = true;
+  const TetSmoothResult inserted = smooth(m, o);
+  const double added = inserted.metrics.number("improve.vertices_inserted");
+  EXPECT_GT(added, 0.0);
+  EXPECT_EQ(kept.metrics.number("improve.vertices_inserted"), 0.0);
+  EXPECT_EQ(kept.mesh.points.size(), m.points.size());
+  EXPECT_EQ(inserted.mesh.points.size(), m.points.size() + std::size_t(added));
+  const TetQuality without = analyzeTets(kept.mesh), with = analyzeTets(inserted.mesh);
+  for (const TetSmoothResult* r : {&kept, &inserted}) {
+    const TetQuality q = analyzeTets(r->mesh);
+    EXPECT_EQ(q.inverted, 0u);
+    EXPECT_EQ(q.facesSharedByMoreThanTwo, 0u);
+    EXPECT_LE(std::abs(r->metrics.number("volume_change")), 1e-3);
+    EXPECT_LE(r->metrics.number("boundary_hausdorff_relative"), 0.002);
+  }
+  EXPECT_GT(with.minDihedral, without.minDihedral + 1.0);
+  EXPECT_LT(with.maxDihedral, without.maxDihedral - 2.0);
+  std::cout << "TetGen -pq1.2 t-tubule: " << added << " vertices inserted: [" << without.minDihedral << "°, "
+            << without.maxDihedral << "°] -> [" << with.minDihedral << "°, " << with.maxDihedral << "°]\n";
+}
+
 TEST(TetSmooth, TheTTubuleExampleImprovesWithOdtAloneAndMeetsTheTargetsWithImprovement) {
   // The bundled contour-tiled t-tubule through the pipeline at a coarse resolution (about 100k
   // tets): ODT alone must raise the worst tet, whose inner vertices' ODT places do not.

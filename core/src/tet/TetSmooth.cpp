@@ -683,11 +683,47 @@ struct Scorer {
   }
 };
 
+// The 6 axis and 8 diagonal directions, for the max-min searches of a free vertex.
+const std::vector<Vec3>& compassDirections() {
+  static const std::vector<Vec3> dirs = [] {
+    std::vector<Vec3> d;
+    for (int a = 0; a < 3; ++a)
+      for (double sg : {1.0, -1.0}) d.push_back(sg * Vec3::Unit(a));
+    for (int c = 0; c < 8; ++c) d.push_back(Vec3((c & 1) ? 1 : -1, (c & 2) ? 1 : -1, (c & 4) ? 1 : -1).normalized());
+    return d;
+  }();
+  return dirs;
+}
+
+// Compass search for the best place of a vertex: steps along `dirs` from 0.3·size, halved when
+// no step helps, down to 0.002·size. `place` makes a trial point admissible (or refuses it),
+// `score` rates it.
+template <class Place, class Score>
+void compassSearch(Vec3& best, double& bestScore, double size, const std::vector<Vec3>& dirs, Place place, Score score) {
+  for (double step = 0.3 * size; step > 0.002 * size; step *= 0.5) {
+    bool improved = true;
+    for (int rounds = 0; improved && rounds < 10; ++rounds) {
+      improved = false;
+      for (const Vec3& d : dirs) {
+        Vec3 x = best + step * d;
+        if (!place(x)) continue;
+        const double sc = score(x);
+        if (sc > bestScore + 1e-12) {
+          bestScore = sc;
+          best = x;
+          improved = true;
+        }
+      }
+    }
+  }
+}
+
 class Improver {
 public:
   Improver(WorkMesh& w, Boundary& b, const Smoother& smoother, const Scorer& score)
       : w_(w), b_(b), smoother_(smoother), score_(score) {}
-  std::size_t flips = 0, removals = 0, moves = 0, boundaryFlips = 0, capsRemoved = 0;
+  std::size_t flips = 0, removals = 0, moves = 0, boundaryFlips = 0, capsRemoved = 0, verticesInserted = 0;
+  bool insertVertices = false;
 
   // Works on tet t; true if something changed.
   bool work(std::int32_t t) {
@@ -702,6 +738,12 @@ public:
       const auto& f = kTetFaceVertices[i];
       if (flip23(k[f[0]], k[f[1]], k[f[2]])) return true;
     }
+    // A tet missing the targets with all its vertices on the boundary (a cap that could not be
+    // removed, or one across a thin part): a new vertex inside may make it good, moves cannot.
+    const auto onBoundary = [&](std::int32_t v) { return b_.kind[v] != VertexKind::Inner; };
+    if (insertVertices && worst < 1.0 && std::all_of(k.begin(), k.end(), onBoundary))
+      for (const auto& e : std::array<std::array<int, 2>, 6>{{{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}}})
+        if (interiorEdge(k[e[0]], k[e[1]]) && splitEdge(k[e[0]], k[e[1]])) return true;
     bool moved = false;
     for (auto v : k) moved |= optimiseVertex(v);
     return moved;
@@ -712,6 +754,52 @@ public:
 
 private:
   bool interiorEdge(std::int32_t a, std::int32_t b) const { return !b_.edgeSet.count(edgeKey(a, b)); }
+
+  // Splits the interior edge (c, d) at a new inner vertex, each tet of its ring into two, when a
+  // max-min search finds a place for the vertex where the worst new tet beats the ring's worst.
+  bool splitEdge(std::int32_t c, std::int32_t d) {
+    const std::vector<std::int32_t> ring = w_.holding({c, d});
+    if (ring.empty() || ring.size() > 12) return false;
+    double before = 1e300;
+    for (std::int32_t t : ring) before = std::min(before, score_.tet(w_, w_.tets[t]));
+    const std::int32_t m = std::int32_t(w_.points.size());  // the new vertex's index
+    std::vector<Tet> halves;
+    for (std::int32_t t : ring)
+      for (std::int32_t replaced : {d, c}) {
+        Tet k = w_.tets[t];
+        for (auto& v : k)
+          if (v == replaced) v = m;
+        halves.push_back(k);
+      }
+    auto worstAt = [&](const Vec3& x) {
+      double worst = 1e300;
+      for (const Tet& k : halves) {
+        const Vec3* p[4];
+        for (int i = 0; i < 4; ++i) p[i] = k[i] == m ? &x : &w_.points[k[i]];
+        worst = std::min(worst, score_(*p[0], *p[1], *p[2], *p[3]));
+      }
+      return worst;
+    };
+    Vec3 best = 0.5 * (w_.points[c] + w_.points[d]);
+    double bestScore = worstAt(best);
+    compassSearch(best, bestScore, (w_.points[d] - w_.points[c]).norm(), compassDirections(),
+                  [](const Vec3&) { return true; }, worstAt);
+    if (!(bestScore > before + 1e-9)) return false;
+    w_.points.push_back(best);
+    w_.around.emplace_back();
+    b_.kind.push_back(VertexKind::Inner);
+    b_.fan.emplace_back();
+    b_.creaseNeighbours.emplace_back(-1, -1);
+    b_.original.push_back(best);
+    b_.patches.emplace_back();
+    b_.maxSlide.push_back(0.0);
+    std::vector<std::int32_t> regions;
+    for (std::int32_t t : ring) regions.insert(regions.end(), 2, w_.regions[t]);
+    for (std::int32_t t : ring) w_.remove(t);
+    for (std::size_t i = 0; i < halves.size(); ++i) w_.add(halves[i], regions[i]);
+    ++verticesInserted;
+    return true;
+  }
 
   void replaceBoundaryFace(std::size_t index, const TetFace& face, std::int32_t marker) {
     const TetFace old = b_.faces[index];
@@ -986,13 +1074,7 @@ private:
     }
     std::vector<Vec3> dirs;
     if (kind == VertexKind::Inner) {
-      for (int a = 0; a < 3; ++a)
-        for (double sg : {1.0, -1.0}) {
-          Vec3 d = Vec3::Zero();
-          d[a] = sg;
-          dirs.push_back(d);
-        }
-      for (int c = 0; c < 8; ++c) dirs.push_back(Vec3((c & 1) ? 1 : -1, (c & 2) ? 1 : -1, (c & 4) ? 1 : -1).normalized());
+      dirs = compassDirections();
     } else if (kind == VertexKind::Crease) {
       const auto [a, c] = b_.creaseNeighbours[v];
       const Vec3 d = (w_.points[c] - w_.points[a]).normalized();
@@ -1006,25 +1088,12 @@ private:
     double bestScore = worstAt(x0);
     const double start = bestScore;
     const double fanBefore = kind != VertexKind::Inner ? smoother_.fanLargestCos(v, x0) : 0.0;
-    for (double step = 0.3 * size; step > 0.002 * size; step *= 0.5) {
-      bool improved = true;
-      for (int rounds = 0; improved && rounds < 10; ++rounds) {
-        improved = false;
-        for (const Vec3& d : dirs) {
-          Vec3 x = best + step * d;
-          if (kind != VertexKind::Inner) {
-            x = smoother_.projectBack(v, x);
-            if (!smoother_.fanAcceptable(v, x, fanBefore)) continue;
-          }
-          const double sc = worstAt(x);
-          if (sc > bestScore + 1e-12) {
-            bestScore = sc;
-            best = x;
-            improved = true;
-          }
-        }
-      }
-    }
+    auto place = [&](Vec3& x) {
+      if (kind == VertexKind::Inner) return true;
+      x = smoother_.projectBack(v, x);
+      return smoother_.fanAcceptable(v, x, fanBefore);
+    };
+    compassSearch(best, bestScore, size, dirs, place, worstAt);
     if (!(bestScore > start + 1e-9)) return false;
     w_.points[v] = best;
     ++moves;
@@ -1194,12 +1263,14 @@ TetSmoothResult smoothTets(const TetMesh& input, const TetSmoothOptions& o, cons
     // Aim a little beyond the targets, so that the last improvements clear them with a margin.
     const Scorer targets{o.targetMinAngle * 1.06, 180.0 - (180.0 - o.targetMaxAngle) * 1.06};
     Improver first(work, boundary, smoother, targets);
+    first.insertVertices = o.insertVertices;
     result.metrics.set("improve.passes", improveTets(work, first, targets, &smoother, o.improvePasses, progress, 0.8, 0.9));
     // Then the bulk, with the targets met kept: no ODT in between (it would give the bulk's
     // gains back, as it only guards the worst angles).
     Scorer bulk = targets;
     bulk.bulkMin = o.bulkMinAngle;
     Improver second(work, boundary, smoother, bulk);
+    second.insertVertices = o.insertVertices;
     if (o.bulkMinAngle > 0)
       result.metrics.set("improve.bulk_passes", improveTets(work, second, bulk, nullptr, o.improvePasses, progress, 0.9, 0.95));
     result.metrics.set("improve.flips23", first.flips + second.flips);
@@ -1207,6 +1278,7 @@ TetSmoothResult smoothTets(const TetMesh& input, const TetSmoothOptions& o, cons
     result.metrics.set("improve.vertex_moves", first.moves + second.moves);
     result.metrics.set("improve.boundary_flips", first.boundaryFlips + second.boundaryFlips);
     result.metrics.set("improve.caps_removed", first.capsRemoved + second.capsRemoved);
+    result.metrics.set("improve.vertices_inserted", first.verticesInserted + second.verticesInserted);
     result.metrics.set("improve.bulk_changes", second.flips + second.removals + second.moves + second.boundaryFlips);
   }
   result.mesh = work.toMesh(start, boundary);

@@ -10,8 +10,9 @@
 // A move is taken only if no tet around the vertex turns over and (by default) the star's worst
 // dihedral angles do not get worse. With `improve`, the worst tets are then worked on with
 // 2-3 and 3-2 flips, edge removal (also of boundary edges between nearly flat boundary faces,
-// which trades them for faces on a new edge; the face list and markers follow) and a max-min
-// optimisation of vertex positions.
+// which trades them for faces on a new edge; the face list and markers follow), a max-min
+// optimisation of vertex positions, and (unless `insertVertices` is off) the split of an inner
+// edge of a bad tet whose vertices are all on the boundary, at a new vertex placed by max-min.
 
 #include <bimesh/core/Progress.h>
 #include <bimesh/mesh/TetMesh.h>
@@ -35,6 +36,8 @@ struct TetSmoothOptions {
   // 1st percentile reaches 30°). 0: only the targets.
   double bulkMinAngle = 31.0;
   int improvePasses = 20;
+  // The improvement may add inner vertices (boundary and existing vertices are kept either way).
+  bool insertVertices = true;
 };
 
 struct TetSmoothResult {
