@@ -19,6 +19,8 @@ namespace bimesh {
 namespace {
 
 constexpr double kDeg = 180.0 / M_PI;
+// The six edges of a tet, as pairs of its vertex slots.
+constexpr int kTetEdges[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
 
 double signedVolume(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
   return (b - a).cross(c - a).dot(d - a) / 6.0;
@@ -732,7 +734,7 @@ public:
     const double worst = score_.tet(w_, k);
     if (worst >= score_.goal()) return false;
     // Topological changes first: edge removal (including 3-2 flips), then 2-3 flips.
-    for (const auto& e : std::array<std::array<int, 2>, 6>{{{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}}})
+    for (const auto& e : kTetEdges)
       if (removeEdge(k[e[0]], k[e[1]])) return true;
     for (int i = 0; i < 4; ++i) {
       const auto& f = kTetFaceVertices[i];
@@ -742,7 +744,7 @@ public:
     // removed, or one across a thin part): a new vertex inside may make it good, moves cannot.
     const auto onBoundary = [&](std::int32_t v) { return b_.kind[v] != VertexKind::Inner; };
     if (insertVertices && worst < 1.0 && std::all_of(k.begin(), k.end(), onBoundary))
-      for (const auto& e : std::array<std::array<int, 2>, 6>{{{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}}})
+      for (const auto& e : kTetEdges)
         if (interiorEdge(k[e[0]], k[e[1]]) && splitEdge(k[e[0]], k[e[1]])) return true;
     bool moved = false;
     for (auto v : k) moved |= optimiseVertex(v);
