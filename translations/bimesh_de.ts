@@ -2823,8 +2823,8 @@
         <translation>Innere Knoten einfügen</translation>
     </message>
     <message>
-        <source>With improvement, a bad tet with all its vertices on the boundary (such as a flat cap) may get a new vertex inside; off: the vertices stay those of the input</source>
-        <translation>Mit Verbesserung darf ein schlechter Tetraeder, dessen Knoten alle auf dem Rand liegen (etwa eine flache Kappe), einen neuen Knoten im Inneren bekommen; aus: die Knoten bleiben die der Eingabe</translation>
+        <source>With improvement, a bad tet with three or four vertices on the boundary (such as a flat cap) may get a new vertex inside; off: the vertices stay those of the input</source>
+        <translation>Mit Verbesserung darf ein schlechter Tetraeder mit drei oder vier Knoten auf dem Rand (etwa eine flache Kappe) einen neuen Knoten im Inneren bekommen; aus: die Knoten bleiben die der Eingabe</translation>
     </message>
 </context>
 </TS>

@@ -57,8 +57,9 @@ public:
             .asAdvanced(),
         ParamSpec::boolean("insert_vertices", QT_TRANSLATE_NOOP("tet.smooth", "Insert inner vertices"), true)
             .withHelp(QT_TRANSLATE_NOOP("tet.smooth",
-                                        "With improvement, a bad tet with all its vertices on the boundary (such as a "
-                                        "flat cap) may get a new vertex inside; off: the vertices stay those of the input"))
+                                        "With improvement, a bad tet with three or four vertices on the boundary (such "
+                                        "as a flat cap) may get a new vertex inside; off: the vertices stay those of the "
+                                        "input"))
             .asAdvanced(),
         ParamSpec::real("feature_angle", QT_TRANSLATE_NOOP("tet.smooth", "Crease angle"), 40.0, 1.0, 180.0)
             .withUnit("°")

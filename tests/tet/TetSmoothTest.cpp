@@ -141,7 +141,7 @@ TEST(TetSmooth, TakesAndImprovesATetGenMesh) {
 
 TEST(TetSmooth, InsertedVerticesFreeTheStuckTetsOfATetGenMesh) {
   // TetGen -pq1.2 of the bundled t-tubule remeshed coarsely: its worst tets after the other
-  // improvements have all their vertices on the boundary; a new inner vertex frees them.
+  // improvements have three or four vertices on the boundary; a new inner vertex frees them.
   if (std::system("command -v tetgen > /dev/null 2>&1") != 0) GTEST_SKIP() << "tetgen is not installed";
   ProgressSink sink;
   const auto input = readFile(BIMESH_EXAMPLE_SURFACE).data.get<SurfaceMesh>();

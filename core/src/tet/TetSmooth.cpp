@@ -740,10 +740,11 @@ public:
       const auto& f = kTetFaceVertices[i];
       if (flip23(k[f[0]], k[f[1]], k[f[2]])) return true;
     }
-    // A tet missing the targets with all its vertices on the boundary (a cap that could not be
-    // removed, or one across a thin part): a new vertex inside may make it good, moves cannot.
+    // A tet missing the targets with three or four vertices on the boundary (a cap that could not
+    // be removed, one across a thin part, one on a bad boundary triangle): the boundary holds its
+    // vertices back, a new vertex inside need not be held.
     const auto onBoundary = [&](std::int32_t v) { return b_.kind[v] != VertexKind::Inner; };
-    if (insertVertices && worst < 1.0 && std::all_of(k.begin(), k.end(), onBoundary))
+    if (insertVertices && worst < 1.0 && std::count_if(k.begin(), k.end(), onBoundary) >= 3)
       for (const auto& e : kTetEdges)
         if (interiorEdge(k[e[0]], k[e[1]]) && splitEdge(k[e[0]], k[e[1]])) return true;
     bool moved = false;

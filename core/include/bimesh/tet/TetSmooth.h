@@ -12,7 +12,7 @@
 // 2-3 and 3-2 flips, edge removal (also of boundary edges between nearly flat boundary faces,
 // which trades them for faces on a new edge; the face list and markers follow), a max-min
 // optimisation of vertex positions, and (unless `insertVertices` is off) the split of an inner
-// edge of a bad tet whose vertices are all on the boundary, at a new vertex placed by max-min.
+// edge of a bad tet with three or four vertices on the boundary, at a new vertex placed by max-min.
 
 #include <bimesh/core/Progress.h>
 #include <bimesh/mesh/TetMesh.h>
