@@ -40,6 +40,7 @@ add_library(bimesh_core SHARED
   src/tet/BccLattice.cpp
   src/tet/MarchingTets.cpp
   src/tet/TetGenerate.cpp
+  src/tet/TetSurface.cpp
   src/tet/TetSmooth.cpp
   src/io/IoUtil.cpp
   src/io/MeshIO.cpp

@@ -242,6 +242,38 @@ TEST(TetGenerate, TiledEmSurfacesRawAndRemeshed) {
   EXPECT_NEAR(totalVolume(fromRaw.mesh) / in.volume, 1.0, 0.01);
 }
 
+TEST(TetGenerate, StructureSurfaceTrianglesMeetTheRemeshTargets) {
+  // Marching tets leaves surface triangles down to a few degrees; the surface work after the cut
+  // brings them to what surface.remesh gives, with the tets still inside their bounds.
+  ProgressSink sink;
+  RemeshOptions ro;
+  ro.resolution = 64;
+  const TriangleArrays tube = toArrays(remeshSurface(buildSurfaceMesh(test::tiledTube()), ro, Progress(sink)).mesh);
+  struct Case {
+    std::string name;
+    TriangleArrays surface;
+    TetGenerateOptions::Domain domain;
+  };
+  const Case cases[] = {{"sphere", test::icosphere(4, 1.0), TetGenerateOptions::Domain::Inside},
+                        {"remeshed tiled tube", tube, TetGenerateOptions::Domain::Inside},
+                        {"blob, both sides", blob(7), TetGenerateOptions::Domain::Both}};
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    TetGenerateOptions o;
+    o.maxDepth = 6;
+    o.domain = c.domain;
+    const TetGenerateResult r = generate(c.surface, o);
+    expectValid(r.mesh, c.name);
+    const SurfaceQuality q = analyzeSurface(tetFacesAsSurface(r.mesh, kMarkerStructureSurface));
+    EXPECT_GE(q.minAngle, 25.0);
+    EXPECT_LE(q.maxAngle, 120.0);
+    const TriangleArrays boundary = toArrays(tetFacesAsSurface(r.mesh, kMarkerStructureSurface));
+    EXPECT_LE(surfaceDistance(boundary, c.surface, 50000, 3).hausdorff, r.metrics.number("octree.finest_cell"));
+    std::cout << c.name << ": surface triangles [" << q.minAngle << "°, " << q.maxAngle << "°], flips "
+              << r.metrics.number("smoothing.flips") << "\n";
+  }
+}
+
 TEST(TetGenerate, AThinSheetThatPinchesTheBoundaryGetsAFinerOctree) {
   // The membrane of the EMDB sub-tomogram average EMD-3197, iso-surfaced and remeshed as the user
   // guide does: at the automatic depth (6) its boundary met itself along an edge.

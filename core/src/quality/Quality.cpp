@@ -69,7 +69,7 @@ std::array<double, 3> triangleAngles(const Vec3& a, const Vec3& b, const Vec3& c
   return {angleBetween(b - a, c - a), angleBetween(a - b, c - b), angleBetween(a - c, b - c)};
 }
 
-std::array<double, 6> dihedralAngles(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
+std::array<double, 6> dihedralCosines(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
   const Vec3* p[4] = {&a, &b, &c, &d};
   Vec3 n[4];
   for (int i = 0; i < 4; ++i) {
@@ -81,10 +81,13 @@ std::array<double, 6> dihedralAngles(const Vec3& a, const Vec3& b, const Vec3& c
   // outward (or both inward, for a negative tet) the dihedral is pi minus their angle.
   static constexpr int kOpposite[6][2] = {{2, 3}, {1, 3}, {1, 2}, {0, 3}, {0, 2}, {0, 1}};
   std::array<double, 6> out;
-  for (int e = 0; e < 6; ++e) {
-    const double c = -n[kOpposite[e][0]].dot(n[kOpposite[e][1]]);
-    out[e] = std::acos(std::clamp(c, -1.0, 1.0)) * kDeg;
-  }
+  for (int e = 0; e < 6; ++e) out[e] = std::clamp(-n[kOpposite[e][0]].dot(n[kOpposite[e][1]]), -1.0, 1.0);
+  return out;
+}
+
+std::array<double, 6> dihedralAngles(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
+  std::array<double, 6> out = dihedralCosines(a, b, c, d);
+  for (double& x : out) x = std::acos(x) * kDeg;
   return out;
 }
 

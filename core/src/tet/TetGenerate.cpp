@@ -9,6 +9,7 @@
 #include <bimesh/tet/Octree.h>
 #include <bimesh/tet/TetGenerate.h>
 
+#include "tet/TetSurface.h"
 #include "util/PhaseTimer.h"
 
 #include <chrono>
@@ -27,203 +28,6 @@ double meanEdge(const TriangleArrays& s) {
     for (int k = 0; k < 3; ++k) sum += (s.points[t[k]] - s.points[t[(k + 1) % 3]]).norm();
   return s.triangles.empty() ? 0.0 : sum / (3.0 * double(s.triangles.size()));
 }
-
-// Vertex -> tets, compressed.
-struct Incidence {
-  std::vector<std::int32_t> offsets, tets;
-  explicit Incidence(const TetMesh& m) : offsets(m.points.size() + 1, 0) {
-    for (const Tet& t : m.tets)
-      for (auto v : t) ++offsets[v + 1];
-    for (std::size_t i = 1; i < offsets.size(); ++i) offsets[i] += offsets[i - 1];
-    tets.resize(offsets.back());
-    std::vector<std::int32_t> fill(offsets.begin(), offsets.end() - 1);
-    for (std::size_t t = 0; t < m.tets.size(); ++t)
-      for (auto v : m.tets[t]) tets[fill[v]++] = std::int32_t(t);
-  }
-};
-
-// Faces between a kept tet and nothing (boundary) or a tet of another region (interface), with
-// their markers: 1 where all three vertices lie on the structure's surface, else 2.
-void markFaces(TetMesh& mesh, const std::vector<char>& onStructure) {
-  mesh.faces.clear();
-  mesh.faceMarkers.clear();
-  const auto nb = tetNeighbors(mesh);
-  for (std::size_t t = 0; t < mesh.tets.size(); ++t) {
-    for (int i = 0; i < 4; ++i) {
-      const std::int32_t o = nb[t][i];
-      if (o >= 0 && (mesh.regions[o] == mesh.regions[t] || mesh.regions[t] > mesh.regions[o])) continue;
-      const Tet& k = mesh.tets[t];
-      const TetFace f{k[kTetFaceVertices[i][0]], k[kTetFaceVertices[i][1]], k[kTetFaceVertices[i][2]]};
-      mesh.faces.push_back(f);
-      const bool structure = onStructure[f[0]] && onStructure[f[1]] && onStructure[f[2]];
-      mesh.faceMarkers.push_back(structure ? kMarkerStructureSurface : kMarkerOuterBoundary);
-    }
-  }
-}
-
-// The worst dihedral angles of the tets around v with v moved to `at`.
-struct StarAngles {
-  double minAngle = 180, maxAngle = 0;
-  bool inverted = false;
-};
-
-StarAngles starAngles(const TetMesh& mesh, const Incidence& inc, std::int32_t v, const Vec3& at) {
-  StarAngles s;
-  for (std::int32_t k = inc.offsets[v]; k < inc.offsets[v + 1]; ++k) {
-    const Tet& t = mesh.tets[inc.tets[k]];
-    Vec3 p[4];
-    for (int j = 0; j < 4; ++j) p[j] = t[j] == v ? at : mesh.points[t[j]];
-    if ((p[1] - p[0]).cross(p[2] - p[0]).dot(p[3] - p[0]) <= 0) s.inverted = true;
-    const auto a = dihedralAngles(p[0], p[1], p[2], p[3]);
-    for (double x : a) {
-      s.minAngle = std::min(s.minAngle, x);
-      s.maxAngle = std::max(s.maxAngle, x);
-    }
-  }
-  return s;
-}
-
-// How far the star is inside [minTarget, maxTarget]: >= 1 inside, lower the worse.
-double boundScore(const StarAngles& s, double minTarget, double maxTarget) {
-  if (s.inverted) return -1;
-  return std::min(s.minAngle / minTarget, (180.0 - s.maxAngle) / (180.0 - maxTarget));
-}
-
-struct SmoothingReport {
-  std::size_t moves = 0, repairMoves = 0, badBefore = 0, badAfter = 0;
-};
-
-// Normal-based smoothing of the structure's surface vertices, restricted: a move (onto the input
-// surface) is taken only if no tet around the vertex turns over, their smallest dihedral angle
-// does not drop and their largest does not grow. Then the vertices of the tets still outside
-// [minTarget, maxTarget] move where their stars are best (surface vertices along the input,
-// interior ones freely); vertices on the outer boundary stay.
-SmoothingReport smoothSurfaceVertices(TetMesh& mesh, const std::vector<char>& onStructure, const TriangleBvh& input,
-                                      int iterations, double maxOffset, double minTarget, double maxTarget,
-                                      const Progress& progress) {
-  SmoothingReport report;
-  const Incidence inc(mesh);
-  std::vector<std::vector<std::int32_t>> vertexFaces(mesh.points.size());
-  std::vector<char> fixed(mesh.points.size(), 0);
-  for (std::size_t f = 0; f < mesh.faces.size(); ++f) {
-    if (mesh.faceMarkers[f] == kMarkerStructureSurface)
-      for (auto v : mesh.faces[f]) vertexFaces[v].push_back(std::int32_t(f));
-    else
-      for (auto v : mesh.faces[f]) fixed[v] = 1;
-  }
-  auto nearInput = [&](const Vec3& p) { return input.closest(p, maxOffset * maxOffset).triangle >= 0; };
-  for (int it = 0; it < iterations; ++it) {
-    progress.throwIfCancelled();
-    progress.report(0.5 * it / iterations);
-    for (std::size_t v = 0; v < mesh.points.size(); ++v) {
-      if (!onStructure[v] || vertexFaces[v].empty() || fixed[v]) continue;
-      const Vec3 p = mesh.points[v];
-      // Fit the face normals, plus half the tangential ring Laplacian.
-      Vec3 normalMove = Vec3::Zero(), normal = Vec3::Zero(), ring = Vec3::Zero();
-      int ringCount = 0;
-      for (std::int32_t f : vertexFaces[v]) {
-        const TetFace& face = mesh.faces[f];
-        const Vec3 a = mesh.points[face[0]], b = mesh.points[face[1]], c = mesh.points[face[2]];
-        const Vec3 n = (b - a).cross(c - a);
-        normal += n;
-        const Vec3 u = n.normalized();
-        normalMove += u * u.dot((a + b + c) / 3.0 - p);
-        for (auto w : face)
-          if (std::size_t(w) != v) {
-            ring += mesh.points[w];
-            ++ringCount;
-          }
-      }
-      normal.normalize();
-      normalMove /= double(vertexFaces[v].size());
-      const Vec3 lap = ring / double(ringCount) - p;
-      Vec3 target = p + normalMove + 0.5 * (lap - normal * normal.dot(lap));
-      const TriangleBvh::ClosestHit onInput = input.closest(target);
-      if (onInput.triangle >= 0 && (onInput.point - target).norm() < maxOffset) target = onInput.point;
-      const StarAngles before = starAngles(mesh, inc, std::int32_t(v), p);
-      const StarAngles after = starAngles(mesh, inc, std::int32_t(v), target);
-      if (after.inverted || after.minAngle < before.minAngle || after.maxAngle > before.maxAngle) continue;
-      if (!nearInput(target)) continue;
-      mesh.points[v] = target;
-      ++report.moves;
-    }
-  }
-  // The tets still outside the bounds.
-  auto isBad = [&](const Tet& t) {
-    const auto a = dihedralAngles(mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]], mesh.points[t[3]]);
-    return *std::min_element(a.begin(), a.end()) < minTarget || *std::max_element(a.begin(), a.end()) > maxTarget;
-  };
-  for (const Tet& t : mesh.tets) report.badBefore += isBad(t);
-  for (int pass = 0; pass < 10; ++pass) {
-    progress.throwIfCancelled();
-    progress.report(0.5 + 0.05 * pass);
-    std::size_t moved = 0;
-    for (const Tet& t : mesh.tets) {
-      if (!isBad(t)) continue;
-      for (auto v : t) {
-        if (fixed[v]) continue;
-        const Vec3 p = mesh.points[v];
-        double best = boundScore(starAngles(mesh, inc, v, p), minTarget, maxTarget);
-        Vec3 bestPoint = p;
-        double size = 0;
-        for (std::int32_t k = inc.offsets[v]; k < inc.offsets[v + 1]; ++k)
-          for (auto w : mesh.tets[inc.tets[k]])
-            if (w != v) size = std::max(size, (mesh.points[w] - p).norm());
-        std::vector<Vec3> directions;
-        if (onStructure[v]) {
-          Vec3 normal = Vec3::Zero();
-          for (std::int32_t f : vertexFaces[v]) {
-            const TetFace& face = mesh.faces[f];
-            normal += (mesh.points[face[1]] - mesh.points[face[0]]).cross(mesh.points[face[2]] - mesh.points[face[0]]);
-          }
-          if (normal.norm() == 0) continue;
-          normal.normalize();
-          const Vec3 u = normal.unitOrthogonal(), w = normal.cross(u);
-          for (int k = 0; k < 8; ++k) directions.push_back(std::cos(k * M_PI / 4) * u + std::sin(k * M_PI / 4) * w);
-        } else {
-          for (int a = 0; a < 3; ++a)
-            for (double sgn : {1.0, -1.0}) {
-              Vec3 d = Vec3::Zero();
-              d[a] = sgn;
-              directions.push_back(d);
-            }
-        }
-        for (double step = 0.2 * size; step > 0.005 * size; step *= 0.5) {
-          bool improved = true;
-          for (int rounds = 0; improved && rounds < 6; ++rounds) {
-            improved = false;
-            for (const Vec3& d : directions) {
-              Vec3 q = bestPoint + step * d;
-              if (onStructure[v]) {
-                const TriangleBvh::ClosestHit h = input.closest(q);
-                if (h.triangle >= 0 && (h.point - q).norm() < maxOffset) q = h.point;
-                if (!nearInput(q)) continue;
-              }
-              const double sc = boundScore(starAngles(mesh, inc, v, q), minTarget, maxTarget);
-              if (sc > best + 1e-9) {
-                best = sc;
-                bestPoint = q;
-                improved = true;
-              }
-            }
-          }
-        }
-        if (bestPoint != p) {
-          mesh.points[v] = bestPoint;
-          ++moved;
-        }
-      }
-    }
-    report.repairMoves += moved;
-    if (moved == 0) break;
-  }
-  for (const Tet& t : mesh.tets) report.badAfter += isBad(t);
-  return report;
-}
-
-}  // namespace
-
-namespace {
 
 // One run at the options' depth (0: from the surface); `boundaryManifold` tells whether the
 // structure's boundary came out closed and manifold.
@@ -357,16 +161,21 @@ TetGenerateResult generateOnce(const SurfaceMesh& input, const TetGenerateOption
   values = {};
   rep.inputPoint = {};
 
-  // Markers, then the restricted smoothing of the structure's surface.
+  // Markers, then the work on the structure's surface: smoothing, angles, flips, repair.
   std::vector<char> onStructure(mesh.points.size(), 0);
   for (std::size_t i = 0; i < mesh.points.size(); ++i) onStructure[i] = rep.surfaceVertex[i];
-  markFaces(mesh, onStructure);
+  tet::markFaces(mesh, onStructure);
   const TriangleBvh inputBvh(surface.points, surface.triangles);
   const double finest = rootSize / double(1 << depth);
-  const Progress smoothProgress = progress.subRange(0.8, 0.9);
-  const SmoothingReport sm = smoothSurfaceVertices(mesh, onStructure, inputBvh, o.smoothingIterations, 0.5 * finest,
-                                                   o.minDihedral, o.maxDihedral, smoothProgress);
-  metrics.set("smoothing.moves", sm.moves);
+  tet::SurfaceOptions so;
+  so.smoothingIterations = o.smoothingIterations;
+  so.maxOffset = 0.5 * finest;
+  so.minDihedral = o.minDihedral;
+  so.maxDihedral = o.maxDihedral;
+  const tet::SurfaceReport sm = tet::improveSurface(mesh, onStructure, inputBvh, so, progress.subRange(0.8, 0.9));
+  metrics.set("smoothing.moves", sm.smoothingMoves);
+  metrics.set("smoothing.angle_moves", sm.angleMoves);
+  metrics.set("smoothing.flips", sm.flips);
   metrics.set("repair.moves", sm.repairMoves);
   metrics.set("repair.bad_before", sm.badBefore);
   metrics.set("repair.bad_after", sm.badAfter);

@@ -76,7 +76,9 @@ TetQuality analyzeTets(const TetMesh& mesh);
 
 // Three corner angles of a triangle, degrees (matches meshcheck: degenerate corners give 90°).
 std::array<double, 3> triangleAngles(const Vec3& a, const Vec3& b, const Vec3& c);
-// Six dihedral angles of a tet, degrees, at edges (01, 02, 03, 12, 13, 23).
+// Six dihedral angles of a tet, degrees, at edges (01, 02, 03, 12, 13, 23), and their cosines
+// (in [-1, 1]; the smallest angle has the largest cosine).
+std::array<double, 6> dihedralCosines(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
 std::array<double, 6> dihedralAngles(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
 double minDihedralAngle(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
 
