@@ -5,6 +5,7 @@
 #include "support/TestMeshes.h"
 
 #include <bimesh/core/Error.h>
+#include <bimesh/geometry/SelfIntersection.h>
 #include <bimesh/io/MeshIO.h>
 #include <bimesh/molecule/MolecularSurface.h>
 #include <bimesh/quality/Quality.h>
@@ -295,5 +296,33 @@ TEST(MolecularSurface, EveryMoleculeOfSharedDataGivesClosedSurfaces) {
         EXPECT_LT(double(slivers), 0.01 * double(q.triangles));
       }
     }
+  }
+}
+
+// The accessible surface of a protein has crevices finer than the grid, where its two sides lie
+// a fraction of an edge apart: following the creases there must not push one side through the
+// other.
+TEST(MolecularSurface, AccessibleSurfacesOfProteinsDoNotCutThemselves) {
+  const auto data = test::sharedData();
+  if (data.empty()) GTEST_SKIP() << "shared/data is not present";
+  for (const char* name : {"1crn.pdb", "1ubq.pdb"}) {
+    SCOPED_TRACE(name);
+    auto molecule = readFile(data / "molecule" / name).data.get<Molecule>();
+    ASSERT_TRUE(molecule);
+    const SelectedAtoms atoms = selectAtoms(*molecule, {});
+    const SurfaceMesh mesh = surface(atoms.spheres, MolecularSurfaceKind::SolventAccessible, 0.5).mesh;
+    check(mesh);
+    const TriangleArrays arrays = toArrays(mesh, false);
+    std::size_t apart = 0;  // pairs that share no corner
+    const auto pairs = findSelfIntersections(arrays.points, arrays.triangles);
+    for (const auto& [i, j] : pairs) {
+      const Triangle& a = arrays.triangles[std::size_t(i)];
+      const Triangle& b = arrays.triangles[std::size_t(j)];
+      bool shared = false;
+      for (auto x : a) shared = shared || std::find(b.begin(), b.end(), x) != b.end();
+      apart += !shared;
+    }
+    EXPECT_EQ(apart, 0u);
+    EXPECT_EQ(pairs.size(), 0u) << "folds at a shared corner";
   }
 }

@@ -1,12 +1,14 @@
 #include "molecule/Creases.h"
 
 #include <bimesh/quality/Quality.h>
+#include <bimesh/geometry/SelfIntersection.h>
 #include <bimesh/remesh/SurfaceImprove.h>
 
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <optional>
+#include <unordered_map>
 
 namespace bimesh::molecule {
 namespace {
@@ -40,6 +42,177 @@ Vec3 faceNormal(const SurfaceMesh& mesh, SurfaceMesh::FaceHandle f) {
   return Vec3((b - a).cross(c - a));
 }
 
+// Whether a change would make the surface cut through itself. Local checks (no triangle turns
+// over) miss triangles that are not neighbours: in a crevice the grid did not resolve, the two
+// sides lie a fraction of an edge apart, and a move, split, collapse or flip on one side can
+// push a triangle through the other. The triangles are kept in cells of about an edge; a
+// change puts its new triangles in, and entries of triangles that have moved or gone since are
+// told apart by their current bounding box.
+class ClashGuard {
+public:
+  using VH = SurfaceMesh::VertexHandle;
+  using FH = SurfaceMesh::FaceHandle;
+  using HH = SurfaceMesh::HalfedgeHandle;
+  using Corners = std::array<Vec3, 3>;
+
+  ClashGuard(SurfaceMesh& mesh, double cell) : mesh_(mesh), cell_(cell) { rebuild(); }
+
+  // After garbage collection (faces renumbered) or changes made elsewhere.
+  void rebuild() {
+    cells_.clear();
+    for (auto f : mesh_.faces()) add(f);
+  }
+  void addAround(VH v) {
+    for (auto f : mesh_.vf_range(v)) add(f);
+  }
+  void add(FH f) {
+    const auto [lo, hi] = bounds(corners(f));
+    forCells(lo, hi, [&](std::int64_t key) { cells_[key].push_back(f.idx()); });
+  }
+
+  // v moved to q.
+  bool moveClashes(VH v, const Vec3& q) {
+    std::vector<Corners> made;
+    std::vector<FH> replaced;
+    for (auto f : mesh_.vf_range(v)) {
+      replaced.push_back(f);
+      made.push_back(corners(f, v, q));
+    }
+    return clashes(made, replaced);
+  }
+  // The edge of he (a to b) split at q.
+  bool splitClashes(HH he, const Vec3& q) {
+    const HH opposite = mesh_.opposite_halfedge_handle(he);
+    const Vec3 a = mesh_.position(mesh_.from_vertex_handle(he)), b = mesh_.position(mesh_.to_vertex_handle(he));
+    const Vec3 c = mesh_.position(mesh_.to_vertex_handle(mesh_.next_halfedge_handle(he)));
+    const Vec3 d = mesh_.position(mesh_.to_vertex_handle(mesh_.next_halfedge_handle(opposite)));
+    return clashes({{a, q, c}, {q, b, c}, {b, q, d}, {q, a, d}}, {mesh_.face_handle(he), mesh_.face_handle(opposite)});
+  }
+  // The from-vertex of he collapsed into its to-vertex, which goes to `to`.
+  bool collapseClashes(HH he, const Vec3& to) {
+    const VH a = mesh_.from_vertex_handle(he), b = mesh_.to_vertex_handle(he);
+    const FH gone1 = mesh_.face_handle(he), gone2 = mesh_.opposite_face_handle(he);
+    std::vector<Corners> made;
+    std::vector<FH> replaced;
+    for (VH v : {a, b})
+      for (auto f : mesh_.vf_range(v)) {
+        replaced.push_back(f);
+        if (f == gone1 || f == gone2) continue;
+        made.push_back(corners(f, v, to));
+      }
+    return clashes(made, replaced);
+  }
+  bool flipClashes(SurfaceMesh::EdgeHandle e) {
+    const HH he = mesh_.halfedge_handle(e, 0), opposite = mesh_.opposite_halfedge_handle(he);
+    const Vec3 a = mesh_.position(mesh_.from_vertex_handle(he)), b = mesh_.position(mesh_.to_vertex_handle(he));
+    const Vec3 c = mesh_.position(mesh_.to_vertex_handle(mesh_.next_halfedge_handle(he)));
+    const Vec3 d = mesh_.position(mesh_.to_vertex_handle(mesh_.next_halfedge_handle(opposite)));
+    return clashes({{c, a, d}, {d, b, c}}, {mesh_.face_handle(he), mesh_.face_handle(opposite)});
+  }
+
+  Corners corners(FH f) const {
+    auto fv = mesh_.cfv_iter(f);
+    const Vec3 a = mesh_.position(*fv), b = mesh_.position(*++fv), c = mesh_.position(*++fv);
+    return {a, b, c};
+  }
+  // f's corners with v at q.
+  Corners corners(FH f, VH v, const Vec3& q) const {
+    Corners t;
+    int k = 0;
+    for (auto w : mesh_.fv_range(f)) t[std::size_t(k++)] = w == v ? q : mesh_.position(w);
+    return t;
+  }
+  static std::pair<Vec3, Vec3> bounds(const Corners& t) {
+    return {t[0].cwiseMin(t[1]).cwiseMin(t[2]), t[0].cwiseMax(t[1]).cwiseMax(t[2])};
+  }
+  template <class F>
+  void forCells(const Vec3& lo, const Vec3& hi, F&& f) const {
+    std::array<std::int64_t, 3> a, b;
+    for (int k = 0; k < 3; ++k) {
+      a[std::size_t(k)] = std::int64_t(std::floor(lo[k] / cell_));
+      b[std::size_t(k)] = std::int64_t(std::floor(hi[k] / cell_));
+    }
+    for (std::int64_t x = a[0]; x <= b[0]; ++x)
+      for (std::int64_t y = a[1]; y <= b[1]; ++y)
+        for (std::int64_t z = a[2]; z <= b[2]; ++z) f(((x & 0x1fffff) << 42) | ((y & 0x1fffff) << 21) | (z & 0x1fffff));
+  }
+  static bool overlap(const std::pair<Vec3, Vec3>& x, const std::pair<Vec3, Vec3>& y) {
+    return (x.first.array() <= y.second.array()).all() && (y.first.array() <= x.second.array()).all();
+  }
+
+  // Whether a triangle of `made` meets another one of them or one of the mesh's, but for the
+  // `replaced` ones, other than in the corners they share.
+  bool clashes(const std::vector<Corners>& made, const std::vector<FH>& replaced) { return countClashes(made, replaced, 1) > 0; }
+
+  // The pairs of triangles that meet, of `made` among themselves and with the mesh's but for the
+  // `replaced` ones, counted up to `limit`.
+  std::size_t countClashes(const std::vector<Corners>& made, const std::vector<FH>& replaced, std::size_t limit) {
+    std::size_t found = 0;
+    for (std::size_t i = 0; i < made.size(); ++i)
+      for (std::size_t j = i + 1; j < made.size(); ++j)
+        if (trianglesIntersect(made[i], made[j]) && ++found >= limit) return found;
+    if (seen_.size() < mesh_.n_faces()) seen_.resize(mesh_.n_faces(), 0);
+    const std::uint32_t skip = ++stamp_;
+    for (FH f : replaced) seen_[std::size_t(f.idx())] = skip;
+    for (const Corners& t : made) {
+      const auto box = bounds(t);
+      const std::uint32_t tested = ++stamp_;
+      forCells(box.first, box.second, [&](std::int64_t key) {
+        if (found >= limit) return;
+        const auto cell = cells_.find(key);
+        if (cell == cells_.end()) return;
+        for (int n : cell->second) {
+          const FH f(n);
+          if (std::size_t(n) >= mesh_.n_faces() || mesh_.status(f).deleted()) continue;
+          std::uint32_t& mark = seen_[std::size_t(n)];
+          if (mark == skip || mark == tested) continue;
+          mark = tested;
+          const Corners other = corners(f);
+          if (overlap(box, bounds(other)) && trianglesIntersect(t, other) && ++found >= limit) return;
+        }
+      });
+      if (found >= limit) return found;
+    }
+    return found;
+  }
+
+  // The clashes of the triangles around v now, and with v at q.
+  std::pair<std::size_t, std::size_t> moveClashCounts(VH v, const Vec3& q) {
+    std::vector<Corners> now, then;
+    std::vector<FH> fan;
+    for (auto f : mesh_.vf_range(v)) {
+      fan.push_back(f);
+      now.push_back(corners(f));
+      then.push_back(corners(f, v, q));
+    }
+    const std::size_t before = countClashes(now, fan, 1000);
+    return {before, countClashes(then, fan, before + 1)};
+  }
+  // The clashes of the triangles around he's ends now, and after its collapse to `to`.
+  std::pair<std::size_t, std::size_t> collapseClashCounts(HH he, const Vec3& to) {
+    const VH a = mesh_.from_vertex_handle(he), b = mesh_.to_vertex_handle(he);
+    const FH gone1 = mesh_.face_handle(he), gone2 = mesh_.opposite_face_handle(he);
+    std::vector<Corners> now, then;
+    std::vector<FH> replaced;
+    for (VH v : {a, b})
+      for (auto f : mesh_.vf_range(v)) {
+        if (std::find(replaced.begin(), replaced.end(), f) != replaced.end()) continue;
+        replaced.push_back(f);
+        now.push_back(corners(f));
+        if (f != gone1 && f != gone2) then.push_back(corners(f, v, to));
+      }
+    const std::size_t before = countClashes(now, replaced, 1000);
+    return {before, countClashes(then, replaced, before + 1)};
+  }
+
+private:
+  SurfaceMesh& mesh_;
+  double cell_;
+  std::unordered_map<std::int64_t, std::vector<int>> cells_;
+  std::vector<std::uint32_t> seen_;
+  std::uint32_t stamp_ = 0;
+};
+
 // Whether moving v to q keeps every triangle around it facing the same way.
 bool moveKeepsFan(SurfaceMesh& mesh, SurfaceMesh::VertexHandle v, const Vec3& q) {
   const SurfaceMesh::Point p = mesh.point(v);
@@ -68,7 +241,7 @@ bool splitFolds(const SurfaceMesh& mesh, SurfaceMesh::HalfedgeHandle he, const V
 
 // Splits edges between vertices on different spheres where the spheres meet (the bottom of the
 // valley), else at what the edge passes over, for a few rounds.
-std::size_t splitAcrossCreases(SurfaceMesh& mesh, const SphereUnion& surface, double h, PatchProperty on) {
+std::size_t splitAcrossCreases(SurfaceMesh& mesh, const SphereUnion& surface, double h, PatchProperty on, ClashGuard& guard) {
   std::size_t splits = 0;
   for (int round = 0; round < 4; ++round) {
     std::vector<SurfaceMesh::EdgeHandle> crossing;
@@ -113,15 +286,18 @@ std::size_t splitAcrossCreases(SurfaceMesh& mesh, const SphereUnion& surface, do
       const bool nearA = (n.point - pa).norm() < 0.15 * length, nearB = (n.point - pb).norm() < 0.15 * length;
       if (nearA || nearB) {
         const auto end = nearA ? a : b;
-        if (count(mesh.property(on, end)) == 1 && moveKeepsFan(mesh, end, n.point)) {
+        if (count(mesh.property(on, end)) == 1 && moveKeepsFan(mesh, end, n.point) && !guard.moveClashes(end, n.point)) {
           mesh.set_point(end, SurfaceMesh::toPoint(n.point));
+          guard.addAround(end);
           mesh.property(on, end) = sortedSpheres(n.spheres);
           ++splits;
         }
         continue;
       }
-      if (splitFolds(mesh, he, n.point)) continue;
-      mesh.property(on, mesh.split(e, SurfaceMesh::toPoint(n.point))) = sortedSpheres(n.spheres);
+      if (splitFolds(mesh, he, n.point) || guard.splitClashes(he, n.point)) continue;
+      const auto made = mesh.split(e, SurfaceMesh::toPoint(n.point));
+      mesh.property(on, made) = sortedSpheres(n.spheres);
+      guard.addAround(made);
       ++splits;
     }
   }
@@ -138,7 +314,7 @@ bool within(const Spheres& a, const Spheres& b) {
 
 // A vertex very close to a crease vertex on its patch (or, on a crease, to the next crease
 // vertex along it) is merged into it: the triangles between them are slivers.
-std::size_t collapseNearCreases(SurfaceMesh& mesh, PatchProperty on, double h) {
+std::size_t collapseNearCreases(SurfaceMesh& mesh, PatchProperty on, double h, ClashGuard& guard) {
   std::size_t collapses = 0;
   for (auto x : mesh.vertices()) {
     const int n = count(mesh.property(on, x));
@@ -159,8 +335,9 @@ std::size_t collapseNearCreases(SurfaceMesh& mesh, PatchProperty on, double h) {
       bool keeps = true;
       for (const auto& [f, n] : before) keeps = keeps && faceNormal(mesh, f).dot(n) > 0;
       mesh.set_point(x, p);
-      if (!keeps) continue;
+      if (!keeps || guard.collapseClashes(he, mesh.position(m))) continue;
       mesh.collapse(he);
+      guard.addAround(m);
       ++collapses;
       break;
     }
@@ -170,7 +347,7 @@ std::size_t collapseNearCreases(SurfaceMesh& mesh, PatchProperty on, double h) {
 
 // A triangle whose three corners lie on one crease is flat along it; flipping its longest edge
 // gives two triangles that each reach off the crease onto a sphere.
-std::size_t flipFlatCreaseTriangles(SurfaceMesh& mesh, PatchProperty on) {
+std::size_t flipFlatCreaseTriangles(SurfaceMesh& mesh, PatchProperty on, ClashGuard& guard) {
   std::size_t flips = 0;
   for (auto f : mesh.faces()) {
     SurfaceMesh::HalfedgeHandle longest;
@@ -213,7 +390,10 @@ std::size_t flipFlatCreaseTriangles(SurfaceMesh& mesh, PatchProperty on) {
       return std::min({t[0], t[1], t[2]});
     };
     if (std::min(worst(c, a, d), worst(d, b, c)) <= std::min(worst(a, b, c), worst(b, a, d))) continue;
+    if (guard.flipClashes(edge)) continue;
     mesh.flip(edge);
+    guard.add(mesh.face_handle(mesh.halfedge_handle(edge, 0)));
+    guard.add(mesh.face_handle(mesh.halfedge_handle(edge, 1)));
     ++flips;
   }
   return flips;
@@ -235,7 +415,7 @@ double fanMinAngle(const SurfaceMesh& mesh, SurfaceMesh::VertexHandle v, const V
 // Moves vertices towards the centroid of their neighbours, each kept on its own patch; a move is
 // taken when no triangle turns over and the fan's smallest angle grows.
 std::size_t relaxOnPatches(SurfaceMesh& mesh, const SphereUnion& surface, double h, PatchProperty on,
-                           const std::vector<SurfaceMesh::VertexHandle>& vertices, int iterations) {
+                           const std::vector<SurfaceMesh::VertexHandle>& vertices, int iterations, ClashGuard& guard) {
   std::size_t moves = 0;
   const auto& spheres = surface.spheres();
   for (int it = 0; it < iterations; ++it) {
@@ -277,8 +457,9 @@ std::size_t relaxOnPatches(SurfaceMesh& mesh, const SphereUnion& surface, double
           break;
         }
       }
-      if (!valid || fanMinAngle(mesh, v, q) <= fanMinAngle(mesh, v, p)) continue;
+      if (!valid || fanMinAngle(mesh, v, q) <= fanMinAngle(mesh, v, p) || guard.moveClashes(v, q)) continue;
       mesh.set_point(v, SurfaceMesh::toPoint(q));
+      guard.addAround(v);
       ++moves;
     }
     if (moves == before) break;
@@ -315,9 +496,10 @@ double score(const std::array<double, 3>& angles) {
 class CreaseRemesher {
 public:
   CreaseRemesher(SurfaceMesh& mesh, const SphereUnion& surface, PatchProperty on, double target)
-      : mesh_(mesh), surface_(surface), on_(on), target_(target) {}
+      : mesh_(mesh), surface_(surface), on_(on), target_(target), guard_(mesh, target) {}
 
   CreaseReport run(int iterations) {
+    untangle();
     for (int it = 0; it < iterations; ++it) {
       flipCrossing();
       splitLong();
@@ -443,8 +625,10 @@ private:
       // Every new edge must stay on one sphere, and the new vertex must not land on an end.
       bool ok = true;
       for (VH w : {a, b, c, d}) ok = ok && count(commonOf(s, label(w))) > 0 && (pos(w) - *q).norm() > 0.2 * target_;
-      if (!ok || splitFolds(mesh_, he, *q)) continue;
-      mesh_.property(on_, mesh_.split(e, SurfaceMesh::toPoint(*q))) = s;
+      if (!ok || splitFolds(mesh_, he, *q) || guard_.splitClashes(he, *q)) continue;
+      const VH made = mesh_.split(e, SurfaceMesh::toPoint(*q));
+      mesh_.property(on_, made) = s;
+      guard_.addAround(made);
       ++report_.remeshSplits;
     }
   }
@@ -468,9 +652,10 @@ private:
         if (!facesRight(to, px, py, reference, commonOf(commonOf(label(b), label(x)), label(y)))) return false;
         worst = std::min(worst, score(triangleAngles(to, px, py)));
       }
-    if (worst < floor) return false;
+    if (worst < floor || guard_.collapseClashes(he, to)) return false;
     mesh_.collapse(he);
     mesh_.set_point(b, SurfaceMesh::toPoint(to));
+    guard_.addAround(b);
     return true;
   }
 
@@ -500,6 +685,7 @@ private:
       }
     }
     mesh_.garbage_collection();
+    guard_.rebuild();
   }
 
   int valenceOf(VH v) const { return int(mesh_.valence(v)); }
@@ -530,8 +716,10 @@ private:
       const double before = std::min(score(triangleAngles(pa, pb, pc)), score(triangleAngles(pb, pa, pd)));
       const double after = std::min(score(triangleAngles(pc, pa, pd)), score(triangleAngles(pd, pb, pc)));
       if (forAngles ? after <= before + 1e-6 : after < std::min(before, 25.0)) continue;
-      if (!mesh_.is_flip_ok(e)) continue;
+      if (!mesh_.is_flip_ok(e) || guard_.flipClashes(e)) continue;
       mesh_.flip(e);
+      guard_.add(mesh_.face_handle(mesh_.halfedge_handle(e, 0)));
+      guard_.add(mesh_.face_handle(mesh_.halfedge_handle(e, 1)));
       if (forAngles) ++report_.repairs;
       ++report_.remeshFlips;
     }
@@ -548,9 +736,12 @@ private:
       if (share(label(a), label(b)) || !share(label(c), label(d)) || !mesh_.is_flip_ok(e)) continue;
       const Vec3 pa = pos(a), pb = pos(b), pc = pos(c), pd = pos(d);
       const Vec3 reference = (pb - pa).cross(pc - pa) + (pa - pb).cross(pd - pb);
-      if (!facesRight(pc, pa, pd, reference, commonOf3(c, a, d)) || !facesRight(pd, pb, pc, reference, commonOf3(d, b, c)))
+      if (!facesRight(pc, pa, pd, reference, commonOf3(c, a, d)) || !facesRight(pd, pb, pc, reference, commonOf3(d, b, c)) ||
+          guard_.flipClashes(e))
         continue;
       mesh_.flip(e);
+      guard_.add(mesh_.face_handle(mesh_.halfedge_handle(e, 0)));
+      guard_.add(mesh_.face_handle(mesh_.halfedge_handle(e, 1)));
       ++report_.remeshFlips;
     }
   }
@@ -593,8 +784,9 @@ private:
         auto p = share == 1.0 ? q : place(label(v), pos(v) + share * (*q - pos(v)));
         if (!p || (*p - pos(v)).norm() < 1e-9) continue;
         const double after = fanScore(v, *p, corners);
-        if (forAngles ? after > before + 1e-6 : after >= std::min(before, 25.0)) {
+        if ((forAngles ? after > before + 1e-6 : after >= std::min(before, 25.0)) && !guard_.moveClashes(v, *p)) {
           mesh_.set_point(v, SurfaceMesh::toPoint(*p));
+          guard_.addAround(v);
           moved = true;
           break;
         }
@@ -604,6 +796,83 @@ private:
         if (forAngles) ++report_.repairs;
       }
     }
+  }
+
+  // Triangles that cut through others (the projection onto the exact surface can lay the two
+  // sides of a crevice finer than the grid onto one sphere): their vertices are moved along
+  // their patch, or their edges collapsed, where that leaves fewer such pairs.
+  void untangle() {
+    for (int round = 0; round < 6; ++round) {
+      std::vector<Vec3> points(mesh_.n_vertices());
+      for (VH v : mesh_.vertices()) points[std::size_t(v.idx())] = pos(v);
+      std::vector<Triangle> triangles;
+      std::vector<SurfaceMesh::FaceHandle> faceOf;
+      for (auto f : mesh_.faces()) {
+        auto fv = mesh_.cfv_iter(f);
+        const int a = fv->idx(), b = (++fv)->idx(), c = (++fv)->idx();
+        triangles.push_back({a, b, c});
+        faceOf.push_back(f);
+      }
+      const auto pairs = findSelfIntersections(points, triangles);
+      if (pairs.empty()) return;
+      std::vector<SurfaceMesh::FaceHandle> tangled;
+      for (const auto& [i, j] : pairs) {
+        tangled.push_back(faceOf[std::size_t(i)]);
+        tangled.push_back(faceOf[std::size_t(j)]);
+      }
+      std::size_t changes = 0;
+      for (auto f : tangled) {
+        if (mesh_.status(f).deleted()) continue;
+        bool done = false;
+        for (VH v : mesh_.fv_range(f)) {
+          const auto q = relaxTarget(v);
+          if (!q || fanScore(v, *q, fan(v)) < 0) continue;
+          const auto [before, after] = guard_.moveClashCounts(v, *q);
+          if (before == 0 || after >= before) continue;
+          mesh_.set_point(v, SurfaceMesh::toPoint(*q));
+          guard_.addAround(v);
+          done = true;
+          break;
+        }
+        for (auto he : mesh_.fh_range(f)) {
+          if (done) break;
+          for (HH h : {HH(he), HH(mesh_.opposite_halfedge_handle(he))}) {
+            const VH a = mesh_.from_vertex_handle(h), b = mesh_.to_vertex_handle(h);
+            auto to = collapseTarget(a, b);
+            if (!to && count(label(a)) == 1) to = pos(b);
+            if (!to || !mesh_.is_collapse_ok(h) || !collapseFacesRight(h, *to)) continue;
+            const auto [before, after] = guard_.collapseClashCounts(h, *to);
+            if (before == 0 || after >= before) continue;
+            mesh_.collapse(h);
+            mesh_.set_point(b, SurfaceMesh::toPoint(*to));
+            guard_.addAround(b);
+            done = true;
+            break;
+          }
+        }
+        changes += done;
+        report_.repairs += done;
+      }
+      mesh_.garbage_collection();
+      guard_.rebuild();
+      if (changes == 0) return;
+    }
+  }
+
+  // Whether the triangles left by collapsing he's from-vertex into its to-vertex, at `to`, face
+  // as before.
+  bool collapseFacesRight(HH he, const Vec3& to) const {
+    const VH a = mesh_.from_vertex_handle(he), b = mesh_.to_vertex_handle(he);
+    const SurfaceMesh::FaceHandle gone1 = mesh_.face_handle(he), gone2 = mesh_.opposite_face_handle(he);
+    for (VH v : {a, b})
+      for (auto he2 : mesh_.voh_range(v)) {
+        const SurfaceMesh::FaceHandle f = mesh_.face_handle(he2);
+        if (!f.is_valid() || f == gone1 || f == gone2) continue;
+        const VH x = mesh_.to_vertex_handle(he2), y = mesh_.to_vertex_handle(mesh_.next_halfedge_handle(he2));
+        const Vec3 reference = (pos(x) - pos(v)).cross(pos(y) - pos(v));
+        if (!facesRight(to, pos(x), pos(y), reference, commonOf(commonOf(label(b), label(x)), label(y)))) return false;
+      }
+    return true;
   }
 
   // Triangles outside the bounds: a collapse of one of their edges (within the patches) that
@@ -637,6 +906,7 @@ private:
       }
     }
     mesh_.garbage_collection();
+    guard_.rebuild();
   }
 
   SurfaceMesh& mesh_;
@@ -644,6 +914,7 @@ private:
   PatchProperty on_;
   double target_;
   CreaseReport report_;
+  ClashGuard guard_;
 };
 
 }  // namespace
@@ -656,11 +927,13 @@ CreaseReport followCreases(SurfaceMesh& mesh, const SphereUnion& surface, double
     mesh.property(on, v) = sortedSpheres(surface.nearest(mesh.position(v), 2 * h).spheres);
   });
   CreaseReport report;
-  report.splits = splitAcrossCreases(mesh, surface, h, on);
-  report.collapses = collapseNearCreases(mesh, on, h);
+  ClashGuard guard(mesh, h);
+  report.splits = splitAcrossCreases(mesh, surface, h, on, guard);
+  report.collapses = collapseNearCreases(mesh, on, h, guard);
   mesh.garbage_collection();
   // Flips only between nearly coplanar triangles: never across a crease.
   improveByFlips(mesh);
+  guard.rebuild();
   // Relax the crease vertices and two rings around them: the rest was relaxed by the remeshing.
   std::vector<char> near(mesh.n_vertices(), 0);
   std::vector<SurfaceMesh::VertexHandle> ring;
@@ -678,8 +951,8 @@ CreaseReport followCreases(SurfaceMesh& mesh, const SphereUnion& surface, double
           ring.push_back(w);
         }
   }
-  report.moves = relaxOnPatches(mesh, surface, h, on, ring, 4);
-  report.flips = flipFlatCreaseTriangles(mesh, on);
+  report.moves = relaxOnPatches(mesh, surface, h, on, ring, 4, guard);
+  report.flips = flipFlatCreaseTriangles(mesh, on, guard);
   improveByFlips(mesh);
   const CreaseReport remeshed = CreaseRemesher(mesh, surface, on, h).run(2);
   report.remeshSplits = remeshed.remeshSplits;

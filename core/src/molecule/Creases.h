@@ -6,7 +6,8 @@
 // vertices are relaxed with each one kept on its own patch: on its sphere, on its crease, or
 // fixed where three spheres meet. Then the surface is remeshed to the edge length with the
 // creases as features (each vertex kept on its patch), and triangles outside the angle bounds
-// are repaired by flips, collapses and moves within the patches.
+// are repaired by flips, collapses and moves within the patches. No step may make the surface
+// cut through itself, and triangles that already do (from the projection) are untangled first.
 
 #include "molecule/SphereUnion.h"
 
