@@ -546,14 +546,24 @@ private:
 
   // Whether triangle (a, b, c) faces like `reference` and, when its corners share a sphere,
   // away from that sphere's centre (the surface's outward side).
-  bool facesRight(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& reference, const Spheres& common) const {
+  bool facesRight(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& reference, const Spheres& common,
+                  double outFloor = 0.2) const {
     const Vec3 n = (b - a).cross(c - a);
     if (!(n.squaredNorm() > 1e-30) || n.dot(reference) <= 0) return false;
-    if (common[0] >= 0) {
-      const Vec3 out = (a + b + c) / 3 - surface_.spheres()[std::size_t(common[0])].center;
-      if (n.normalized().dot(out.normalized()) < 0.2) return false;
-    }
-    return true;
+    return common[0] < 0 || outward(a, b, c, common) >= outFloor;
+  }
+  // The cosine between triangle (a, b, c)'s normal and the radial direction of the first of
+  // `common`'s spheres.
+  double outward(const Vec3& a, const Vec3& b, const Vec3& c, const Spheres& common) const {
+    if (common[0] < 0) return 1;
+    const Vec3 n = (b - a).cross(c - a);
+    const Vec3 out = (a + b + c) / 3 - surface_.spheres()[std::size_t(common[0])].center;
+    return n.normalized().dot(out.normalized());
+  }
+  // The floor of facesRight for a triangle that replaces (a, b, c): below 0.2 when that one is
+  // already as steep (in a crevice the mesh spans), so that the steep ones can still be repaired.
+  double outFloorFor(const Vec3& a, const Vec3& b, const Vec3& c, const Spheres& common) const {
+    return std::min(0.2, outward(a, b, c, common));
   }
 
   Spheres commonOf3(VH a, VH b, VH c) const { return commonOf(commonOf(label(a), label(b)), label(c)); }
@@ -578,7 +588,8 @@ private:
     double worst = 180;
     for (const Corner& k : corners) {
       const Vec3 b = pos(k.b), c = pos(k.c);
-      if (!facesRight(q, b, c, k.normal, commonOf3(v, k.b, k.c))) return -1;
+      const Spheres common = commonOf3(v, k.b, k.c);
+      if (!facesRight(q, b, c, k.normal, common, outFloorFor(pos(v), b, c, common))) return -1;
       worst = std::min(worst, score(triangleAngles(q, b, c)));
     }
     return worst;
@@ -649,7 +660,8 @@ private:
         const Vec3 reference = (px - pos(v)).cross(py - pos(v));
         if ((px - to).norm() > maxEdge || (py - to).norm() > maxEdge) return false;
         // With v gone into b, the corner's spheres are b's.
-        if (!facesRight(to, px, py, reference, commonOf(commonOf(label(b), label(x)), label(y)))) return false;
+        const Spheres common = commonOf(commonOf(label(b), label(x)), label(y));
+        if (!facesRight(to, px, py, reference, common, outFloorFor(pos(v), px, py, common))) return false;
         worst = std::min(worst, score(triangleAngles(to, px, py)));
       }
     if (worst < floor || guard_.collapseClashes(he, to)) return false;
@@ -711,7 +723,9 @@ private:
       }
       const Vec3 pa = pos(a), pb = pos(b), pc = pos(c), pd = pos(d);
       const Vec3 reference = (pb - pa).cross(pc - pa) + (pa - pb).cross(pd - pb);
-      if (!facesRight(pc, pa, pd, reference, commonOf(cd, label(a))) || !facesRight(pd, pb, pc, reference, commonOf(cd, label(b))))
+      const Spheres cda = commonOf(cd, label(a)), cdb = commonOf(cd, label(b));
+      const double outFloor = std::min(outFloorFor(pa, pb, pc, cda), outFloorFor(pb, pa, pd, cdb));
+      if (!facesRight(pc, pa, pd, reference, cda, outFloor) || !facesRight(pd, pb, pc, reference, cdb, outFloor))
         continue;
       const double before = std::min(score(triangleAngles(pa, pb, pc)), score(triangleAngles(pb, pa, pd)));
       const double after = std::min(score(triangleAngles(pc, pa, pd)), score(triangleAngles(pd, pb, pc)));
