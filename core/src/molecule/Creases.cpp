@@ -509,6 +509,7 @@ public:
     }
     for (int pass = 0; pass < 4; ++pass) {
       const std::size_t before = report_.repairs;
+      mergeNearlyCoincident();
       flip(true);
       collapseBad();
       relax(true);
@@ -810,6 +811,29 @@ private:
         if (forAngles) ++report_.repairs;
       }
     }
+  }
+
+  // Vertices a small fraction of an edge apart (where crease arcs or corners nearly meet, or
+  // at crevices) make slivers whatever the rest does: one goes into the other when the
+  // triangles left face as before, even if they are no better than the slivers' neighbours.
+  void mergeNearlyCoincident() {
+    for (auto e : mesh_.edges()) {
+      if (mesh_.status(e).deleted() || mesh_.calc_edge_length(e) >= 0.15 * target_) continue;
+      for (int side = 0; side < 2; ++side) {
+        const HH h = mesh_.halfedge_handle(e, side);
+        const VH a = mesh_.from_vertex_handle(h), b = mesh_.to_vertex_handle(h);
+        // So close, a may leave its crease or corner: it stays within the edge of it.
+        auto to = collapseTarget(a, b);
+        if (!to && count(label(b)) > 0) to = pos(b);
+        if (to && tryCollapse(h, *to, 2 * target_, 0)) {
+          ++report_.remeshCollapses;
+          ++report_.repairs;
+          break;
+        }
+      }
+    }
+    mesh_.garbage_collection();
+    guard_.rebuild();
   }
 
   // Triangles that cut through others (the projection onto the exact surface can lay the two
