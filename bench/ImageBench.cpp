@@ -1,8 +1,10 @@
 // Iso-surface of a big density map: a 512^3 float map (a few hundred Gaussian blobs over noise,
 // like a cryo-EM map) is written as MRC, read back, and iso-surfaced at its header's contour.
-// Reports the time of each step and the peak memory against the map's own size.
+// Reports the time of each step, the peak memory against the map's own size and a checksum of
+// the mesh (its points' bits and faces' vertices, in order), so that versions can be compared.
 //
-// Usage: bimesh_bench_image [SIDE]   (default 512)
+// Usage: bimesh_bench_image [SIDE [MAP.mrc]]   (default 512; with MAP.mrc, that map is read if it
+// exists, else the synthetic map is written there and kept)
 
 #include <bimesh/image/ImageVolume.h>
 #include <bimesh/image/Isosurface.h>
@@ -12,12 +14,16 @@
 #include <tbb/parallel_for.h>
 
 #include <sys/resource.h>
+#include <unistd.h>
 
+#include <bit>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <random>
 
 using namespace bimesh;
@@ -40,8 +46,29 @@ double peakMegabytes() {
   return double(u.ru_maxrss) / 1024.0;  // kB on Linux
 }
 
-ImageVolume syntheticMap(int side) {
-  ImageVolume im;
+double currentMegabytes() {
+  std::ifstream statm("/proc/self/statm");
+  double pages = 0, resident = 0;
+  statm >> pages >> resident;
+  return resident * double(sysconf(_SC_PAGESIZE)) / 1048576;
+}
+
+// FNV-1a over the points' coordinates (bits) and the faces' vertex indices, in mesh order.
+std::uint64_t checksum(const SurfaceMesh& mesh) {
+  std::uint64_t h = 1469598103934665603ull;
+  auto mix = [&](std::uint64_t v) {
+    for (int b = 0; b < 8; ++b) h = (h ^ ((v >> (8 * b)) & 0xff)) * 1099511628211ull;
+  };
+  for (auto v : mesh.vertices())
+    for (int c = 0; c < 3; ++c) mix(std::bit_cast<std::uint64_t>(mesh.point(v)[c]));
+  for (auto f : mesh.faces())
+    for (auto v : mesh.fv_range(f)) mix(std::uint64_t(v.idx()));
+  return h;
+}
+
+std::shared_ptr<ImageVolume> syntheticMap(int side) {
+  auto map = std::make_shared<ImageVolume>();
+  ImageVolume& im = *map;
   im.dims = {side, side, side};
   im.spacing = Vec3::Constant(1.1);
   im.unit = "Å";
@@ -75,7 +102,7 @@ ImageVolume syntheticMap(int side) {
       }
     }
   });
-  return im;
+  return map;
 }
 
 }  // namespace
@@ -86,18 +113,18 @@ int main(int argc, char** argv) {
   getloadavg(load, 1);
   std::printf("%d^3 float map (%.0f MB); %d threads; load average %.1f when started\n", side,
               double(side) * side * side * 4 / 1048576, tbb::info::default_concurrency(), load[0]);
-  const auto path = std::filesystem::temp_directory_path() / ("bimesh-bench-" + std::to_string(side) + ".mrc");
-  {
-    const ImageVolume map = syntheticMap(side);
-    writeFile(path, Data(std::make_shared<const ImageVolume>(map)));
-  }
+  const bool given = argc > 2;
+  const std::filesystem::path path =
+      given ? std::filesystem::path(argv[2]) : std::filesystem::temp_directory_path() / ("bimesh-bench-" + std::to_string(side) + ".mrc");
+  if (!given || !std::filesystem::exists(path)) writeFile(path, Data(std::shared_ptr<const ImageVolume>(syntheticMap(side))));
   const double before = peakMegabytes();
 
   auto start = std::chrono::steady_clock::now();
   double cpu = cpuSeconds();
   ReadResult read = readFile(path);
   auto image = read.data.get<ImageVolume>();
-  std::printf("read MRC:     %.2f s (CPU %.2f s)\n", seconds(start), cpuSeconds() - cpu);
+  std::printf("read MRC:     %.2f s (CPU %.2f s), peak memory so far %.0f MB\n", seconds(start), cpuSeconds() - cpu,
+              peakMegabytes());
   const double mapMegabytes = double(image->voxels.size()) * 4 / 1048576;
 
   start = std::chrono::steady_clock::now();
@@ -110,8 +137,9 @@ int main(int argc, char** argv) {
   for (const Metric& m : r.metrics.items())
     if (m.key.rfind("seconds.", 0) == 0) std::printf(" %s %.2f s", m.key.c_str() + 8, r.metrics.number(m.key));
   std::printf("\n");
-  std::printf("peak memory:  %.0f MB (%.0f MB while generating the map) for a %.0f MB map: %.2f x the map\n", peakMegabytes(),
-              before, mapMegabytes, peakMegabytes() / mapMegabytes);
-  std::filesystem::remove(path);
+  std::printf("peak memory:  %.0f MB (%.0f MB while generating the map) for a %.0f MB map: %.2f x the map; now %.0f MB\n",
+              peakMegabytes(), before, mapMegabytes, peakMegabytes() / mapMegabytes, currentMegabytes());
+  std::printf("mesh checksum %016llx\n", (unsigned long long)checksum(*r.mesh));
+  if (!given) std::filesystem::remove(path);
   return 0;
 }

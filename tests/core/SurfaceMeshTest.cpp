@@ -146,3 +146,54 @@ TEST(SurfaceMesh, VerticesWhereFansMeetAreCopied) {
   EXPECT_TRUE(OpenMesh::Utils::MeshCheckerT<SurfaceMesh>(const_cast<SurfaceMesh&>(m)).check());
   EXPECT_EQ(toArrays(m, true).triangles, a.triangles);
 }
+
+TEST(SurfaceMesh, ClosedManifoldBuildIsTheGeneralBuildElementForElement) {
+  // A torus and an icosphere beside it: two closed parts.
+  TriangleArrays a = test::torus(3, 1, 24, 12);
+  const TriangleArrays sphere = test::icosphere(2);
+  const std::int32_t offset = std::int32_t(a.points.size());
+  for (const Vec3& p : sphere.points) a.points.push_back(p + Vec3(10, 0, 0));
+  for (Triangle t : sphere.triangles) a.triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
+  const SurfaceMesh reference = buildSurfaceMesh(a);
+  SurfaceMesh built;
+  std::size_t parts = 0;
+  ASSERT_TRUE(buildClosedManifold(a.triangles, a.points.size(), [&](std::size_t v) { return a.points[v]; }, built, &parts));
+  EXPECT_EQ(parts, 2u);
+  EXPECT_TRUE(OpenMesh::Utils::MeshCheckerT<SurfaceMesh>(built).check());
+  ASSERT_EQ(built.n_vertices(), reference.n_vertices());
+  ASSERT_EQ(built.n_edges(), reference.n_edges());
+  ASSERT_EQ(built.n_faces(), reference.n_faces());
+  for (auto v : reference.vertices()) {
+    EXPECT_EQ(built.point(v), reference.point(v));
+    EXPECT_EQ(built.halfedge_handle(v), reference.halfedge_handle(v));
+  }
+  for (auto h : reference.halfedges()) {
+    EXPECT_EQ(built.to_vertex_handle(h), reference.to_vertex_handle(h));
+    EXPECT_EQ(built.face_handle(h), reference.face_handle(h));
+    EXPECT_EQ(built.next_halfedge_handle(h), reference.next_halfedge_handle(h));
+    EXPECT_EQ(built.prev_halfedge_handle(h), reference.prev_halfedge_handle(h));
+  }
+  for (auto f : reference.faces()) EXPECT_EQ(built.halfedge_handle(f), reference.halfedge_handle(f));
+
+  // Refused, with the mesh untouched: a border, a face twice, a face turned, an unused vertex,
+  // and two spheres sharing one vertex (its faces are two fans).
+  auto refused = [](const TriangleArrays& t) {
+    SurfaceMesh m;
+    const bool ok = buildClosedManifold(t.triangles, t.points.size(), [&](std::size_t v) { return t.points[v]; }, m);
+    return !ok && m.n_vertices() == 0;
+  };
+  TriangleArrays holed = sphere, twice = sphere, turned = sphere, unused = sphere, pinched = sphere;
+  holed.triangles.pop_back();
+  twice.triangles.push_back(twice.triangles.front());
+  std::swap(turned.triangles[5][1], turned.triangles[5][2]);
+  unused.points.push_back(Vec3(5, 5, 5));
+  // The copy's vertices after the shared one move down by one: no vertex is left unused.
+  const std::int32_t shared = sphere.triangles[0][0], n = std::int32_t(sphere.points.size());
+  for (std::int32_t v = 0; v < n; ++v)
+    if (v != shared) pinched.points.push_back(sphere.points[v] + 2 * sphere.points[shared]);
+  for (Triangle t : sphere.triangles) {
+    for (auto& v : t) v = v == shared ? shared : v < shared ? v + n : v + n - 1;
+    pinched.triangles.push_back(t);
+  }
+  for (const TriangleArrays* t : {&holed, &twice, &turned, &unused, &pinched}) EXPECT_TRUE(refused(*t));
+}

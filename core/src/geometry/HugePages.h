@@ -19,4 +19,13 @@ void reserveHuge(std::vector<T, A>& v, std::size_t n) {
   adviseHugePages(v.data(), v.capacity() * sizeof(T));
 }
 
+// std::vector<T>(n, value), with the storage advised before it is filled.
+template <class T>
+std::vector<T> filledHuge(std::size_t n, const T& value) {
+  std::vector<T> v;
+  reserveHuge(v, n);
+  v.assign(n, value);
+  return v;
+}
+
 }  // namespace bimesh::detail

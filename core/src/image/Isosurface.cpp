@@ -4,12 +4,19 @@
 // boundary plane, whose vertices are welded by their exact coordinates. That is safe because no
 // value is left within `delta` of the level: every cut point then sits strictly inside its edge,
 // far more than a float's rounding from a grid node, so no two edges give the same coordinates.
+//
+// Memory, for big maps: one slab buffer (reused, VTK reads it in place), the triangles and the
+// vertices as VTK's floats while extracting, and the halfedge mesh built straight from them as
+// the closed manifold it is (buildClosedManifold: no general sort of the sides, no second
+// analysis of the topology). Big arrays ask for huge pages: touching fresh 4 KiB pages one by one
+// costs more than filling them, especially in a virtual machine.
 
 #include <bimesh/image/Isosurface.h>
 
 #include <bimesh/core/Error.h>
 #include <bimesh/quality/Quality.h>
 
+#include "geometry/HugePages.h"
 #include "util/PhaseTimer.h"
 #include "util/Text.h"
 
@@ -22,10 +29,13 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 
+#include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
 
 #include <algorithm>
 #include <bit>
+#include <climits>
 #include <cmath>
 #include <deque>
 #include <unordered_map>
@@ -135,25 +145,40 @@ struct Range {
 };
 
 Range rangeOf(const Field& f) {
-  Range r;
-  for (std::size_t n = 0, c = f.count(); n < c; ++n) {
-    const float v = f.at(n);
-    if (!std::isfinite(v)) continue;
-    r.lo = std::min(r.lo, double(v));
-    r.hi = std::max(r.hi, double(v));
-  }
-  return r;
+  return tbb::parallel_reduce(
+      tbb::blocked_range<std::size_t>(0, f.count(), std::size_t(1) << 16), Range{},
+      [&](const tbb::blocked_range<std::size_t>& range, Range r) {
+        for (std::size_t n = range.begin(); n < range.end(); ++n) {
+          const float v = f.at(n);
+          if (!std::isfinite(v)) continue;
+          r.lo = std::min(r.lo, double(v));
+          r.hi = std::max(r.hi, double(v));
+        }
+        return r;
+      },
+      [](Range a, const Range& b) { return Range{std::min(a.lo, b.lo), std::max(a.hi, b.hi)}; });
 }
 
 double otsu(const Field& f, const Range& r) {
   if (!(r.hi > r.lo)) return r.lo;
   constexpr int kBins = 256;
-  std::vector<double> hist(kBins, 0.0);
   const double scale = kBins / (r.hi - r.lo);
-  for (std::size_t n = 0, c = f.count(); n < c; ++n) {
-    const float v = f.at(n);
-    if (std::isfinite(v)) hist[std::min(kBins - 1, int((v - r.lo) * scale))] += 1;
-  }
+  // Counts in parallel: integers, so the sums do not depend on the order.
+  using Counts = std::vector<std::uint64_t>;
+  const Counts counts = tbb::parallel_reduce(
+      tbb::blocked_range<std::size_t>(0, f.count(), std::size_t(1) << 16), Counts(kBins, 0),
+      [&](const tbb::blocked_range<std::size_t>& range, Counts c) {
+        for (std::size_t n = range.begin(); n < range.end(); ++n) {
+          const float v = f.at(n);
+          if (std::isfinite(v)) ++c[std::min(kBins - 1, int((v - r.lo) * scale))];
+        }
+        return c;
+      },
+      [](Counts a, const Counts& b) {
+        for (int i = 0; i < kBins; ++i) a[i] += b[i];
+        return a;
+      });
+  const std::vector<double> hist(counts.begin(), counts.end());
   double total = 0, sumAll = 0;
   for (int b = 0; b < kBins; ++b) {
     total += hist[b];
@@ -268,57 +293,114 @@ private:
   std::vector<std::uint8_t> mask_;
 };
 
+// No value within delta of the level (see the top of the file); padding, and non-finite values,
+// well below it.
+struct Sanitizer {
+  double level, delta;
+  float pad;
+
+  float clean(double v) const {
+    if (std::abs(v - level) < delta) v = v >= level ? level + delta : level - delta;
+    return float(v);
+  }
+  float operator()(float v) const { return std::isfinite(v) ? clean(v) : pad; }
+};
+
 // Values of the padded field as flying edges sees them.
 class PaddedSampler {
 public:
-  PaddedSampler(const Field& f, double level, double delta, double pad, const RegionMask* mask)
-      : f_(f), level_(level), delta_(delta), pad_(float(pad)), mask_(mask) {}
+  PaddedSampler(const Field& f, const Sanitizer& rule, const RegionMask* mask) : f_(f), rule_(rule), mask_(mask) {}
 
   // Padded index (i, j, k): the field's voxel (i - 1, j - 1, k - 1), or the padding.
   float operator()(int i, int j, int k) const {
     const auto& d = f_.geometry.dims;
-    if (i < 1 || j < 1 || k < 1 || i > d[0] || j > d[1] || k > d[2]) return pad_;
+    if (i < 1 || j < 1 || k < 1 || i > d[0] || j > d[1] || k > d[2]) return rule_.pad;
     const std::size_t n = f_.geometry.index(i - 1, j - 1, k - 1);
     double v = f_.at(n);
-    if (!std::isfinite(v)) return pad_;
-    if (mask_ && mask_->flipped(n, v >= level_)) v = 2 * level_ - v;  // mirrored to the other side
-    if (std::abs(v - level_) < delta_) v = v >= level_ ? level_ + delta_ : level_ - delta_;
-    return float(v);
+    if (!std::isfinite(v)) return rule_.pad;
+    if (mask_ && mask_->flipped(n, v >= rule_.level)) v = 2 * rule_.level - v;  // mirrored to the other side
+    return rule_.clean(v);
   }
 
 private:
   const Field& f_;
-  double level_, delta_;
-  float pad_;
+  Sanitizer rule_;
   const RegionMask* mask_;
 };
 
+// The surface as flying edges gives it: vertices in padded index coordinates within their slab
+// (floats, as VTK computes them), and for each slab its first vertex and first plane.
 struct Extraction {
-  TriangleArrays arrays;
+  std::vector<std::array<float, 3>> points;
+  std::vector<Triangle> triangles;
+  std::vector<std::pair<std::size_t, int>> slabStarts;  // (first vertex, first padded plane z0)
   std::size_t slabs = 0;
+
+  // Vertex v in field index coordinates (padded index - 1), in double as before: exact sums.
+  Vec3 index(std::size_t v) const {
+    const auto slab = std::upper_bound(slabStarts.begin(), slabStarts.end(), std::pair<std::size_t, int>(v, INT_MAX)) - 1;
+    const auto& p = points[v];
+    return Vec3(double(p[0]) - 1, double(p[1]) - 1, slab->second + double(p[2]) - 1);
+  }
 };
 
-// Flying edges over slabs of the padded field; vertices in field index coordinates.
-Extraction extractSlabs(const Field& f, const PaddedSampler& sample, double level, std::size_t slabVoxels,
-                        const Progress& progress) {
+// v.size() may grow by `more`: capacity grows geometrically, on huge pages (untouched capacity
+// costs address space, not memory).
+template <class T>
+void makeRoom(std::vector<T>& v, std::size_t more) {
+  if (v.size() + more <= v.capacity()) return;
+  std::vector<T> bigger;  // advised before the elements move in (reserve on v would copy first)
+  detail::reserveHuge(bigger, std::max({v.size() + more, 2 * v.capacity(), std::size_t(1) << 16}));
+  bigger.insert(bigger.end(), v.begin(), v.end());
+  v.swap(bigger);
+}
+
+// Flying edges over slabs of the padded field, one slab buffer reused; vertices in slab
+// coordinates (see Extraction).
+Extraction extractSlabs(const Field& f, const PaddedSampler& sample, const Sanitizer* direct, double level,
+                        std::size_t slabVoxels, const Progress& progress) {
   const auto& d = f.geometry.dims;
   const int px = d[0] + 2, py = d[1] + 2, pz = d[2] + 2;
-  const int planes = int(std::clamp<std::size_t>(slabVoxels / (std::size_t(px) * py), 2, std::size_t(pz)));
+  const std::size_t plane = std::size_t(px) * py;
+  const int planes = int(std::clamp<std::size_t>(slabVoxels / plane, 2, std::size_t(pz)));
+  std::vector<float> buffer;
+  detail::reserveHuge(buffer, plane * planes);
+  buffer.resize(plane * planes);
   Extraction out;
   std::unordered_map<std::uint64_t, std::int32_t> sharedPlane;  // (x, y) bits -> vertex, of the last slab's top
   auto key = [](float x, float y) { return (std::uint64_t(std::bit_cast<std::uint32_t>(x)) << 32) | std::bit_cast<std::uint32_t>(y); };
+  std::vector<std::int32_t> index;
   for (int z0 = 0; z0 < pz - 1;) {
     const int z1 = std::min(z0 + planes - 1, pz - 1);
     const int nz = z1 - z0 + 1;
+    float* v = buffer.data();
+    tbb::parallel_for(0, nz, [&](int k) {
+      float* slice = v + std::size_t(k) * plane;
+      const int z = z0 + k;
+      if (!direct) {
+        for (int j = 0; j < py; ++j)
+          for (int i = 0; i < px; ++i) slice[std::size_t(j) * px + i] = sample(i, j, z);
+        return;
+      }
+      // Plain values: whole rows of the field, through the same rule as the sampler.
+      if (z < 1 || z > d[2]) {
+        std::fill(slice, slice + plane, direct->pad);
+        return;
+      }
+      std::fill(slice, slice + px, direct->pad);
+      std::fill(slice + plane - px, slice + plane, direct->pad);
+      for (int j = 1; j <= d[1]; ++j) {
+        float* row = slice + std::size_t(j) * px;
+        const float* from = f.values + f.geometry.index(0, j - 1, z - 1);
+        row[0] = row[px - 1] = direct->pad;
+        for (int i = 0; i < d[0]; ++i) row[i + 1] = (*direct)(from[i]);
+      }
+    });
+    // VTK reads the buffer in place (save = 1: it is ours, VTK does not free it).
+    vtkNew<vtkFloatArray> values;
+    values->SetArray(v, vtkIdType(plane) * nz, 1);
     vtkNew<vtkImageData> slab;
     slab->SetDimensions(px, py, nz);
-    vtkNew<vtkFloatArray> values;
-    values->SetNumberOfTuples(vtkIdType(px) * py * nz);
-    float* v = values->GetPointer(0);
-    tbb::parallel_for(0, nz, [&](int k) {
-      for (int j = 0; j < py; ++j)
-        for (int i = 0; i < px; ++i) v[(std::size_t(k) * py + j) * px + i] = sample(i, j, z0 + k);
-    });
     slab->GetPointData()->SetScalars(values);
     vtkNew<vtkFlyingEdges3D> fe;
     fe->SetInputData(slab);
@@ -330,33 +412,53 @@ Extraction extractSlabs(const Field& f, const PaddedSampler& sample, double leve
     fe->Update();
     vtkPolyData* poly = fe->GetOutput();
     const vtkIdType np = poly->GetNumberOfPoints();
-    std::vector<std::int32_t> index(static_cast<std::size_t>(np));
-    std::unordered_map<std::uint64_t, std::int32_t> top;
-    std::size_t bottomMatched = 0;
-    for (vtkIdType p = 0; p < np; ++p) {
+    vtkFloatArray* floats = np ? vtkFloatArray::SafeDownCast(poly->GetPoints()->GetData()) : nullptr;
+    auto pointAt = [&](vtkIdType p) -> std::array<float, 3> {
+      if (floats) {
+        const float* x = floats->GetPointer(3 * p);
+        return {x[0], x[1], x[2]};
+      }
       double x[3];
       poly->GetPoint(p, x);
-      const float fx = float(x[0]), fy = float(x[1]);
+      return {float(x[0]), float(x[1]), float(x[2])};
+    };
+    index.resize(static_cast<std::size_t>(np));
+    std::unordered_map<std::uint64_t, std::int32_t> top;
+    std::size_t bottomMatched = 0;
+    out.slabStarts.emplace_back(out.points.size(), z0);
+    makeRoom(out.points, std::size_t(np));
+    for (vtkIdType p = 0; p < np; ++p) {
+      const std::array<float, 3> x = pointAt(p);
       if (x[2] == 0 && z0 > 0) {
-        const auto it = sharedPlane.find(key(fx, fy));
+        const auto it = sharedPlane.find(key(x[0], x[1]));
         if (it == sharedPlane.end())
           throw StageFailure("internal error: a vertex on the boundary between two slabs has no partner");
         index[p] = it->second;
         ++bottomMatched;
         continue;
       }
-      index[p] = std::int32_t(out.arrays.points.size());
-      out.arrays.points.emplace_back(x[0] - 1, x[1] - 1, z0 + x[2] - 1);  // padded to field index
-      if (x[2] == nz - 1 && z1 < pz - 1) top.emplace(key(fx, fy), index[p]);
+      index[p] = std::int32_t(out.points.size());
+      out.points.push_back(x);
+      if (x[2] == float(nz - 1) && z1 < pz - 1) top.emplace(key(x[0], x[1]), index[p]);
     }
     if (z0 > 0 && bottomMatched != sharedPlane.size())
       throw StageFailure("internal error: the slabs disagree on their shared plane (" + std::to_string(bottomMatched) + " of " +
                          std::to_string(sharedPlane.size()) + " vertices matched)");
+    // The triangles, read from the cell array's own storage.
+    auto addCells = [&](const auto* offsets, const auto* connectivity, vtkIdType cells) {
+      makeRoom(out.triangles, std::size_t(cells));
+      for (vtkIdType c = 0; c < cells; ++c) {
+        if (offsets[c + 1] - offsets[c] != 3) continue;
+        const auto* ids = connectivity + offsets[c];
+        out.triangles.push_back({index[ids[0]], index[ids[1]], index[ids[2]]});
+      }
+    };
     vtkCellArray* polys = poly->GetPolys();
-    vtkNew<vtkIdList> ids;
-    for (polys->InitTraversal(); polys->GetNextCell(ids);) {
-      if (ids->GetNumberOfIds() != 3) continue;
-      out.arrays.triangles.push_back({index[ids->GetId(0)], index[ids->GetId(1)], index[ids->GetId(2)]});
+    if (polys->GetNumberOfCells() > 0) {
+      if (polys->IsStorage64Bit())
+        addCells(polys->GetOffsetsArray64()->GetPointer(0), polys->GetConnectivityArray64()->GetPointer(0), polys->GetNumberOfCells());
+      else
+        addCells(polys->GetOffsetsArray32()->GetPointer(0), polys->GetConnectivityArray32()->GetPointer(0), polys->GetNumberOfCells());
     }
     sharedPlane = std::move(top);
     ++out.slabs;
@@ -485,36 +587,70 @@ IsosurfaceResult extractIsosurface(const ImageVolume& image, const IsosurfaceOpt
     }
   }
   progress.throwIfCancelled();
+  lap("level");  // with the regions
 
   // 4. Extraction: no value within delta of the level (see the top of the file), padding outside.
   const int largestSide = std::max({f.geometry.dims[0], f.geometry.dims[1], f.geometry.dims[2]}) + 2;
   const double delta = std::max({(range.hi - range.lo) * std::max(largestSide, 64) * std::ldexp(1.0, -20),
                                  std::abs(level) * std::ldexp(1.0, -20), 1e-30});
   const double pad = level - std::max(range.hi - level, 2 * delta);
-  const PaddedSampler sample(f, level, delta, pad, mask ? &*mask : nullptr);
-  Extraction ex = extractSlabs(f, sample, level, o.slabVoxels, progress.subRange(0.25, 0.85));
+  const Sanitizer rule{level, delta, float(pad)};
+  const PaddedSampler sample(f, rule, mask ? &*mask : nullptr);
+  // Plain values (no labels to map, no regions edited) are copied into the slabs row by row.
+  const Sanitizer* direct = f.indicator || mask ? nullptr : &rule;
+  Extraction ex = extractSlabs(f, sample, direct, level, o.slabVoxels, progress.subRange(0.25, 0.85));
+  mask.reset();
   metrics.set("slabs", ex.slabs);
   lap("extract");
-  if (ex.arrays.triangles.empty()) throw StageFailure("the surface is empty");
+  if (ex.triangles.empty()) throw StageFailure("the surface is empty");
 
   // 5. Physical coordinates, outward orientation, the mesh.
   progress.report(0.85, "building the mesh");
   const ImageVolume& g = f.geometry;
-  tbb::parallel_for(std::size_t(0), ex.arrays.points.size(), [&](std::size_t n) {
-    const Vec3 p = ex.arrays.points[n];
-    ex.arrays.points[n] = g.worldPoint(p.x(), p.y(), p.z());
-  });
+  auto world = [&](std::size_t v) {
+    const Vec3 p = ex.index(v);
+    return g.worldPoint(p.x(), p.y(), p.z());
+  };
   // Flying edges orients triangles outward in index space; a mirroring direction turns them.
   if (g.direction.determinant() < 0)
-    for (Triangle& t : ex.arrays.triangles) std::swap(t[1], t[2]);
-  SurfaceBuildReport report;
+    for (Triangle& t : ex.triangles) std::swap(t[1], t[2]);
   result.mesh = std::make_shared<SurfaceMesh>();
-  buildSurfaceMesh(ex.arrays, *result.mesh, &report);
-  lap("mesh");
-  const SurfaceQuality q = analyzeSurface(ex.arrays.points, ex.arrays.triangles);
+  SurfaceQuality q;
+  std::size_t components = 0, duplicated = 0;
+  if (buildClosedManifold(ex.triangles, ex.points.size(), world, *result.mesh, &components)) {
+    // Built as a closed, consistently oriented manifold: its topology is known.
+    ex.points = decltype(ex.points)();  // freed (`= {}` would only clear it)
+    lap("mesh");
+    std::vector<Vec3> points;
+    detail::reserveHuge(points, result.mesh->n_vertices());
+    points.resize(result.mesh->n_vertices());
+    tbb::parallel_for(std::size_t(0), points.size(),
+                      [&](std::size_t v) { points[v] = result.mesh->position(SurfaceMesh::VertexHandle(int(v))); });
+    measureTriangles(points, ex.triangles, q);
+    q.vertices = points.size();
+    q.edges = result.mesh->n_edges();
+    q.components = components;
+    q.euler = std::int64_t(q.vertices) - std::int64_t(q.edges) + std::int64_t(q.triangles);
+    q.closed = q.manifold = q.consistentlyOriented = q.orientable = true;
+    const std::int64_t twiceGenus = 2 * std::int64_t(q.components) - q.euler;
+    if (twiceGenus >= 0 && twiceGenus % 2 == 0) q.genus = twiceGenus / 2;
+  } else {
+    // Not a closed manifold as it stands (a bug, or an unused vertex): built as any triangle soup
+    // and measured, to say how.
+    TriangleArrays arrays;
+    arrays.points.resize(ex.points.size());
+    tbb::parallel_for(std::size_t(0), arrays.points.size(), [&](std::size_t v) { arrays.points[v] = world(v); });
+    ex.points = decltype(ex.points)();  // freed (`= {}` would only clear it)
+    arrays.triangles = std::move(ex.triangles);
+    SurfaceBuildReport report;
+    buildSurfaceMesh(arrays, *result.mesh, &report);
+    lap("mesh");
+    q = analyzeSurface(arrays.points, arrays.triangles);
+    duplicated = report.duplicatedVertices;
+  }
   lap("check");
   addSurfaceMetrics(metrics, q, false);
-  if (!q.closed || !q.manifold || report.duplicatedVertices)
+  if (!q.closed || !q.manifold || duplicated)
     throw StageFailure("internal error: the iso-surface is not a closed manifold (" + std::to_string(q.boundaryEdges) +
                        " border edges, " + std::to_string(q.nonManifoldEdges) + " non-manifold edges)");
   result.log.push_back(std::to_string(q.triangles) + " triangles in " + std::to_string(q.components) + " parts, area " +

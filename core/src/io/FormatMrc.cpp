@@ -1,11 +1,13 @@
 // MRC2014 / CCP4 density maps (.mrc .map .ccp4), read and written without VTK (it has no
-// reader for them). The data is streamed from the file into the voxels, so reading a map takes
-// no more memory than the map. Geometry: voxel size = cell length / sampling (MX, MY, MZ);
+// reader for them). The data is read (float maps) or streamed and converted (other modes) from the
+// file into the voxels, so reading a map takes no more memory than the map. Geometry: voxel size = cell length / sampling (MX, MY, MZ);
 // MAPC/MAPR/MAPS give the crystal axis of columns, rows and sections, which becomes the
 // direction matrix (no reordering of the data); non-orthogonal cells become skewed axes; the
 // origin is the header's ORIGIN when set, else the start indices (NXSTART...) times the voxel size.
 
 #include "io/ImageFormats.h"
+
+#include "geometry/HugePages.h"
 
 #include <bimesh/core/Error.h>
 
@@ -209,17 +211,24 @@ ImageRead readMrc(const std::filesystem::path& path) {
   ImageVolume& im = out.image;
   im.dims = {h.n[0], h.n[1], h.n[2]};
   setGeometry(im, h, file, out.warnings);
+  detail::reserveHuge(im.voxels, count);  // a big map's pages come 2 MB at a time
   im.voxels.resize(count);
   in.seekg(std::streamoff(dataStart));
   const bool swap = h.bigEndian != (std::endian::native == std::endian::big);
-  const std::size_t chunkVoxels = (std::size_t(1) << 24) / sampleSize(type);
-  std::vector<char> chunk(chunkVoxels * sampleSize(type));
-  for (std::size_t done = 0; done < count;) {
-    const std::size_t n = std::min(chunkVoxels, count - done);
-    in.read(chunk.data(), std::streamsize(n * sampleSize(type)));
+  if (type == SampleType::Float32 && !swap) {
+    // The file holds the voxels as they are kept: read straight into them.
+    in.read(reinterpret_cast<char*>(im.voxels.data()), std::streamsize(count * sizeof(float)));
     if (!in) failInput(file, "the voxel data could not be read");
-    convertSamples(chunk.data(), n, type, swap, im.voxels.data() + done);
-    done += n;
+  } else {
+    const std::size_t chunkVoxels = std::min(count, (std::size_t(1) << 24) / sampleSize(type));
+    std::vector<char> chunk(chunkVoxels * sampleSize(type));
+    for (std::size_t done = 0; done < count;) {
+      const std::size_t n = std::min(chunkVoxels, count - done);
+      in.read(chunk.data(), std::streamsize(n * sampleSize(type)));
+      if (!in) failInput(file, "the voxel data could not be read");
+      convertSamples(chunk.data(), n, type, swap, im.voxels.data() + done);
+      done += n;
+    }
   }
   setStatistics(im, h, out.warnings);
   detectLabels(im, type);

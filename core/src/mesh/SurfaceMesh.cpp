@@ -1,7 +1,9 @@
 #include <bimesh/core/Error.h>
 #include <bimesh/mesh/SurfaceMesh.h>
 
+#include "geometry/HugePages.h"
 #include "util/TriangleSides.h"
+#include "util/UnionFind.h"
 
 #include <OpenMesh/Core/System/omstream.hh>
 #include <tbb/parallel_for.h>
@@ -144,7 +146,7 @@ bool buildManifold(const TriangleArrays& arrays, const std::vector<char>& valid,
     }
     i = j;
   }
-  edges = {};  // the biggest array here: gone before the mesh takes its memory
+  edges = std::vector<EdgeRef>();  // the biggest array here: gone before the mesh takes its memory (`= {}` would keep it)
   // Each vertex's faces must be one fan: walking around it from its border side (if it has
   // one) must meet every face at it.
   auto next = [](std::uint32_t c) { return c - c % 3 + (c + 1) % 3; };
@@ -226,7 +228,158 @@ bool buildManifold(const TriangleArrays& arrays, const std::vector<char>& valid,
   });
   return true;
 }
+
+// mesh.resize(n, e, f) for an empty mesh, with the big arrays advised to huge pages before
+// anything touches them: element arrays are written once, right after allocation, and touching
+// fresh 4 KiB pages one by one costs more than the writing itself.
+void resizeOnHugePages(SurfaceMesh& mesh, std::size_t n, std::size_t e, std::size_t f) {
+  mesh.resize(1, 1, 1);  // one element each, so that the storage's start can be asked for
+  mesh.reserve(n, e, f);
+  detail::adviseHugePages(&mesh.vertex(SurfaceMesh::VertexHandle(0)), n * sizeof(SurfaceMesh::Vertex));
+  detail::adviseHugePages(&mesh.edge(SurfaceMesh::EdgeHandle(0)), e * sizeof(SurfaceMesh::Edge));
+  detail::adviseHugePages(&mesh.face(SurfaceMesh::FaceHandle(0)), f * sizeof(SurfaceMesh::Face));
+  auto advise = [](auto begin, auto end) {
+    for (auto it = begin; it != end; ++it) {
+      if (auto* p = dynamic_cast<OpenMesh::PropertyT<OpenMesh::Vec3d>*>(*it))
+        detail::adviseHugePages(p->data_vector().data(), p->data_vector().capacity() * sizeof(OpenMesh::Vec3d));
+      else if (auto* p = dynamic_cast<OpenMesh::PropertyT<OpenMesh::Attributes::StatusInfo>*>(*it))
+        detail::adviseHugePages(p->data_vector().data(), p->data_vector().capacity() * sizeof(OpenMesh::Attributes::StatusInfo));
+    }
+  };
+  advise(mesh.vprops_begin(), mesh.vprops_end());
+  advise(mesh.eprops_begin(), mesh.eprops_end());
+  advise(mesh.hprops_begin(), mesh.hprops_end());
+  advise(mesh.fprops_begin(), mesh.fprops_end());
+  mesh.resize(n, e, f);
+}
 }  // namespace
+
+bool buildClosedManifold(const std::vector<Triangle>& F, std::size_t n, const std::function<Vec3(std::size_t)>& point,
+                         SurfaceMesh& mesh, std::size_t* components) {
+  if (mesh.n_vertices() != 0) throw std::logic_error("buildClosedManifold: the mesh to build into is not empty");
+  constexpr std::uint32_t kNone = ~0u;
+  const std::size_t corners = 3 * F.size();
+  if (F.empty() || corners >= kNone || n >= kNone || corners % 2 != 0) return false;
+  for (const Triangle& t : F)
+    for (int k = 0; k < 3; ++k)
+      if (t[k] < 0 || std::size_t(t[k]) >= n) return false;
+  // Corner c = 3 f + k is also the side (halfedge) from its vertex to the next corner's.
+  auto vertexAt = [&](std::uint32_t c) { return std::uint32_t(F[c / 3][c % 3]); };
+  auto next = [](std::uint32_t c) { return c - c % 3 + (c + 1) % 3; };
+  auto previous = [](std::uint32_t c) { return c - c % 3 + (c + 2) % 3; };
+
+  // Per vertex: how many corners it has, and its first one (its halfedge out, as buildManifold
+  // picks it).
+  std::vector<std::uint32_t> valence = detail::filledHuge(n, 0u), firstOut = detail::filledHuge(n, kNone);
+  for (std::uint32_t c = 0; c < corners; ++c) {
+    const std::uint32_t v = vertexAt(c);
+    if (valence[v]++ == 0) firstOut[v] = c;
+  }
+  if (std::find(valence.begin(), valence.end(), 0u) != valence.end()) return false;  // a vertex no triangle uses
+  // The sides bucketed by their lower vertex (a counting sort): bucket a from `start[a]` to
+  // `start[a + 1]`, each side with its corner (top bit: it runs from high to low) and its higher
+  // vertex. Both sides of an edge land in the same small bucket.
+  constexpr std::uint32_t kDown = 1u << 31;
+  if (corners >= kDown) return false;
+  struct Side {
+    std::uint32_t corner, high;
+  };
+  std::vector<std::uint32_t> start = detail::filledHuge(n + 1, 0u);
+  for (std::uint32_t c = 0; c < corners; ++c) ++start[std::min(vertexAt(c), vertexAt(next(c))) + 1];
+  for (std::size_t v = 0; v < n; ++v) start[v + 1] += start[v];
+  std::vector<Side> sides;
+  detail::reserveHuge(sides, corners);
+  sides.resize(corners);
+  {
+    std::vector<std::uint32_t> fill = detail::filledHuge(n, 0u);
+    std::copy(start.begin(), start.end() - 1, fill.begin());
+    for (std::uint32_t c = 0; c < corners; ++c) {
+      const std::uint32_t a = vertexAt(c), b = vertexAt(next(c));
+      sides[fill[std::min(a, b)]++] = a < b ? Side{c, b} : Side{c | kDown, a};
+    }
+  }
+  // The opposite of each side: every edge must have exactly two sides, running opposite ways.
+  std::vector<std::uint32_t> halfedge;  // first the opposite corner, then the halfedge
+  detail::reserveHuge(halfedge, corners);
+  halfedge.resize(corners);
+  const bool paired = tbb::parallel_reduce(
+      tbb::blocked_range<std::size_t>(0, n, 4096), true,
+      [&](const tbb::blocked_range<std::size_t>& range, bool ok) {
+        for (std::size_t v = range.begin(); ok && v < range.end(); ++v) {
+          const std::uint32_t lo = start[v], hi = start[v + 1];
+          for (std::uint32_t i = lo; ok && i < hi; ++i) {
+            std::uint32_t partner = kNone, count = 0;
+            for (std::uint32_t j = lo; j < hi; ++j)
+              if (sides[j].high == sides[i].high && j != i) {
+                partner = j;
+                ++count;
+              }
+            ok = count == 1 && (sides[i].corner & kDown) != (sides[partner].corner & kDown) && sides[i].high != v;
+            if (ok) halfedge[sides[i].corner & ~kDown] = sides[partner].corner & ~kDown;
+          }
+        }
+        return ok;
+      },
+      [](bool x, bool y) { return x && y; });
+  if (!paired) return false;
+  // Each vertex's corners must form one fan: walking around it meets them all.
+  const bool fans = tbb::parallel_reduce(
+      tbb::blocked_range<std::size_t>(0, n, 16384), true,
+      [&](const tbb::blocked_range<std::size_t>& range, bool ok) {
+        for (std::size_t v = range.begin(); ok && v < range.end(); ++v) {
+          const std::uint32_t count = valence[v], first = firstOut[v];
+          std::uint32_t c = first, visited = 0;
+          do {
+            if (++visited > count) break;
+            c = halfedge[previous(c)];
+          } while (c != first);
+          ok = visited == count;
+        }
+        return ok;
+      },
+      [](bool x, bool y) { return x && y; });
+  if (!fans) return false;
+  // The parts: vertices joined by edges (each edge once: the side running low to high).
+  if (components) {
+    util::UnionFind parts(n);
+    for (std::size_t v = 0; v < n; ++v)
+      for (std::uint32_t i = start[v]; i < start[v + 1]; ++i)
+        if (!(sides[i].corner & kDown)) parts.unite(std::uint32_t(v), sides[i].high);
+    *components = 0;
+    for (std::size_t v = 0; v < n; ++v) *components += parts.find(std::uint32_t(v)) == v;
+  }
+  sides = std::vector<Side>();  // freed (`sides = {}` would only clear it), and the others too
+  start = std::vector<std::uint32_t>();
+  valence = std::vector<std::uint32_t>();
+  // Edges numbered as buildManifold (and add_face) numbers them: face by face, side by side. In
+  // place: a corner whose opposite comes later starts an edge; one whose opposite came earlier
+  // takes that corner's halfedge, already written over its opposite.
+  std::uint32_t edges = 0;
+  for (std::uint32_t c = 0; c < corners; ++c) {
+    const std::uint32_t o = halfedge[c];
+    halfedge[c] = o > c ? 2 * edges++ : halfedge[o] ^ 1u;
+  }
+  if (2 * std::size_t(edges) != corners) return false;  // cannot happen once every side is paired
+
+  resizeOnHugePages(mesh, n, edges, F.size());
+  using VH = SurfaceMesh::VertexHandle;
+  using HH = SurfaceMesh::HalfedgeHandle;
+  tbb::parallel_for(std::size_t(0), n, [&](std::size_t v) {
+    mesh.set_point(VH(int(v)), SurfaceMesh::toPoint(point(v)));
+    mesh.set_halfedge_handle(VH(int(v)), HH(int(halfedge[firstOut[v]])));
+  });
+  tbb::parallel_for(std::uint32_t(0), std::uint32_t(F.size()), [&](std::uint32_t f) {
+    const SurfaceMesh::FaceHandle fh{int(f)};
+    mesh.set_halfedge_handle(fh, HH{int(halfedge[3 * f + 2])});  // as add_face: its vertices start at corner 0
+    for (std::uint32_t c = 3 * f; c < 3 * f + 3; ++c) {
+      const HH h{int(halfedge[c])};
+      mesh.set_vertex_handle(h, VH(int(vertexAt(next(c)))));
+      mesh.set_face_handle(h, fh);
+      mesh.set_next_halfedge_handle(h, HH(int(halfedge[next(c)])));
+    }
+  });
+  return true;
+}
 
 Vec3 SurfaceMesh::unitNormal(FaceHandle f) const {
   auto it = cfv_begin(f);

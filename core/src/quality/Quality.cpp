@@ -96,12 +96,11 @@ double minDihedralAngle(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3&
   return *std::min_element(ang.begin(), ang.end());
 }
 
-SurfaceQuality analyzeSurface(const std::vector<Vec3>& P, const std::vector<Triangle>& F) {
-  SurfaceQuality q;
+void measureTriangles(const std::vector<Vec3>& P, const std::vector<Triangle>& F, SurfaceQuality& q) {
   q.triangles = F.size();
   q.angleHistogram = Histogram::make(0, 180, 180);
   q.minAngleHistogram = Histogram::make(0, 180, 180);
-  if (F.empty()) return q;
+  if (F.empty()) return;
 
   // Per-triangle measures in parallel; the deterministic reduction adds the sums in the same
   // order on every run, so areas and volumes do not change in their last digits.
@@ -152,9 +151,15 @@ SurfaceQuality analyzeSurface(const std::vector<Vec3>& P, const std::vector<Tria
   q.minRadiusRatio = sums.minRadiusRatio;
   q.area = sums.area;
   q.volume = sums.volume;
-  q.degenerateTriangles += sums.degenerate;
+  q.degenerateTriangles = sums.degenerate;
   const double ratioSum = sums.ratioSum;
   q.meanRadiusRatio = ratioSum / double(F.size());
+}
+
+SurfaceQuality analyzeSurface(const std::vector<Vec3>& P, const std::vector<Triangle>& F) {
+  SurfaceQuality q;
+  measureTriangles(P, F, q);
+  if (F.empty()) return q;
 
   // Edges as (low vertex, high vertex, corner of low, corner of high, direction).
   struct EdgeRef {

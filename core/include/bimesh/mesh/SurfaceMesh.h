@@ -7,6 +7,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 namespace bimesh {
@@ -68,6 +69,16 @@ SurfaceMesh buildSurfaceMesh(const TriangleArrays& arrays, SurfaceBuildReport* r
 // The same into an empty mesh, e.g. one already on the heap: OpenMesh meshes cannot be moved,
 // only copied, which for millions of faces costs a noticeable share of the build.
 void buildSurfaceMesh(const TriangleArrays& arrays, SurfaceMesh& into, SurfaceBuildReport* report = nullptr);
+
+// For triangles known to form closed, consistently oriented manifolds (an iso-surface): builds
+// the halfedge mesh in linear time with few temporaries (12 bytes per corner and 4 per vertex,
+// and only 4 per corner once the mesh is allocated), the same mesh buildSurfaceMesh builds from them, element for element.
+// `point(v)` gives vertex v's position. Returns false, with the mesh untouched, when they are not
+// such a surface: a side not matched by exactly one side running the other way, a vertex whose
+// triangles are not one fan, a vertex no triangle uses. On success, `components` (when given)
+// receives the number of connected parts.
+bool buildClosedManifold(const std::vector<Triangle>& triangles, std::size_t vertexCount,
+                         const std::function<Vec3(std::size_t)>& point, SurfaceMesh& into, std::size_t* components = nullptr);
 
 // Points and triangles of the mesh (deleted elements skipped, indices compacted). With asInput,
 // the differences recorded by buildSurfaceMesh are undone (split vertices welded, flipped faces

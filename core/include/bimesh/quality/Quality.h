@@ -72,6 +72,10 @@ struct TetQuality {
 
 SurfaceQuality analyzeSurface(const std::vector<Vec3>& points, const std::vector<Triangle>& triangles);
 SurfaceQuality analyzeSurface(const SurfaceMesh& mesh);
+// The per-triangle half of analyzeSurface, for callers that know the topology already (a surface
+// built as a closed manifold): sets triangles, the angles and their histograms, the radius
+// ratios, degenerateTriangles, area and volume of `q`, to the same values analyzeSurface gives.
+void measureTriangles(const std::vector<Vec3>& points, const std::vector<Triangle>& triangles, SurfaceQuality& q);
 TetQuality analyzeTets(const TetMesh& mesh);
 
 // Three corner angles of a triangle, degrees (matches meshcheck: degenerate corners give 90°).
