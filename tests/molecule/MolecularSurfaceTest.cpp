@@ -301,7 +301,8 @@ TEST(MolecularSurface, EveryMoleculeOfSharedDataGivesClosedSurfaces) {
 
 // The accessible surface of a protein has crevices finer than the grid, where its two sides lie
 // a fraction of an edge apart: following the creases there must not push one side through the
-// other.
+// other. Vertices that nearly coincide there (and where crease arcs nearly meet) are merged, so
+// no needle is left.
 TEST(MolecularSurface, AccessibleSurfacesOfProteinsDoNotCutThemselves) {
   const auto data = test::sharedData();
   if (data.empty()) GTEST_SKIP() << "shared/data is not present";
@@ -311,7 +312,7 @@ TEST(MolecularSurface, AccessibleSurfacesOfProteinsDoNotCutThemselves) {
     ASSERT_TRUE(molecule);
     const SelectedAtoms atoms = selectAtoms(*molecule, {});
     const SurfaceMesh mesh = surface(atoms.spheres, MolecularSurfaceKind::SolventAccessible, 0.5).mesh;
-    check(mesh);
+    const SurfaceQuality q = check(mesh);
     const TriangleArrays arrays = toArrays(mesh, false);
     std::size_t apart = 0;  // pairs that share no corner
     const auto pairs = findSelfIntersections(arrays.points, arrays.triangles);
@@ -324,5 +325,7 @@ TEST(MolecularSurface, AccessibleSurfacesOfProteinsDoNotCutThemselves) {
     }
     EXPECT_EQ(apart, 0u);
     EXPECT_EQ(pairs.size(), 0u) << "folds at a shared corner";
+    EXPECT_GT(q.minAngle, 5.0);
+    EXPECT_LT(q.maxAngle, 160.0);
   }
 }
