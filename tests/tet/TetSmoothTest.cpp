@@ -5,6 +5,7 @@
 #include "../support/TestMeshes.h"
 
 #include <bimesh/io/MeshIO.h>
+#include <bimesh/mesh/MeshConvert.h>
 #include <bimesh/quality/Quality.h>
 #include <bimesh/remesh/Remesh.h>
 #include <bimesh/tet/TetGenerate.h>
@@ -141,7 +142,7 @@ TEST(TetSmooth, TakesAndImprovesATetGenMesh) {
 
 TEST(TetSmooth, InsertedVerticesFreeTheStuckTetsOfATetGenMesh) {
   // TetGen -pq1.2 of the bundled t-tubule remeshed coarsely: its worst tets after the other
-  // improvements have three or four vertices on the boundary; a new inner vertex frees them.
+  // improvements have three or four vertices on the boundary; new inner vertices free them.
   if (std::system("command -v tetgen > /dev/null 2>&1") != 0) GTEST_SKIP() << "tetgen is not installed";
   ProgressSink sink;
   const auto input = readFile(BIMESH_EXAMPLE_SURFACE).data.get<SurfaceMesh>();
@@ -175,6 +176,16 @@ TEST(TetSmooth, InsertedVerticesFreeTheStuckTetsOfATetGenMesh) {
   }
   EXPECT_GT(with.minDihedral, without.minDihedral + 1.0);
   EXPECT_LT(with.maxDihedral, without.maxDihedral - 2.0);
+  // The targets, on a mesh TetGen made.
+  EXPECT_GE(with.minDihedral, 25.0);
+  EXPECT_LE(with.maxDihedral, 130.0);
+  EXPECT_GE(with.p01MinDihedral, 30.0);
+  // Its boundary triangles (TetGen's Steiner points split them down to 15°) get better too.
+  const TriangleArrays boundaryIn = tetBoundaryArrays(m), boundaryOut = tetBoundaryArrays(inserted.mesh);
+  const double angleIn = analyzeSurface(boundaryIn.points, boundaryIn.triangles).minAngle;
+  const double angleOut = analyzeSurface(boundaryOut.points, boundaryOut.triangles).minAngle;
+  EXPECT_GT(angleOut, angleIn + 5.0);
+  std::cout << "boundary triangles' smallest angle " << angleIn << "° -> " << angleOut << "°\n";
   std::cout << "TetGen -pq1.2 t-tubule: " << added << " vertices inserted: [" << without.minDihedral << "°, "
             << without.maxDihedral << "°] -> [" << with.minDihedral << "°, " << with.maxDihedral << "°]\n";
 }

@@ -13,6 +13,7 @@
 #include <cmath>
 #include <ctime>
 #include <map>
+#include <tuple>
 #include <unordered_map>
 
 namespace bimesh {
@@ -408,6 +409,8 @@ Vec3 closestOnSegment(const Vec3& p, const Vec3& a, const Vec3& b) {
 
 // Boundary triangles at or above this smallest angle may get worse down to it.
 constexpr double kBoundaryAngleFloor = 25.0;
+// What the improvement raises the smallest angle of boundary triangles towards.
+constexpr double kBoundaryTriangleAim = 30.0;
 // Two boundary faces whose normals differ by less than this may trade their shared edge (edge
 // removal on the boundary: the boundary hardly moves).
 constexpr double kBoundaryFlipAngle = 20.0;
@@ -724,7 +727,8 @@ class Improver {
 public:
   Improver(WorkMesh& w, Boundary& b, const Smoother& smoother, const Scorer& score)
       : w_(w), b_(b), smoother_(smoother), score_(score) {}
-  std::size_t flips = 0, removals = 0, moves = 0, boundaryFlips = 0, capsRemoved = 0, verticesInserted = 0;
+  std::size_t flips = 0, removals = 0, moves = 0, boundaryFlips = 0, capsRemoved = 0, verticesInserted = 0,
+              triangleMoves = 0;
   bool insertVertices = false;
 
   // Works on tet t; true if something changed.
@@ -740,6 +744,10 @@ public:
       const auto& f = kTetFaceVertices[i];
       if (flip23(k[f[0]], k[f[1]], k[f[2]])) return true;
     }
+    // Its thin boundary triangles, which hold it back.
+    bool fansMoved = false;
+    for (auto v : k) fansMoved |= improveBoundaryTriangles(v);
+    if (fansMoved) return true;
     // A tet missing the targets with three or four vertices on the boundary (a cap that could not
     // be removed, one across a thin part, one on a bad boundary triangle): the boundary holds its
     // vertices back, a new vertex inside need not be held.
@@ -749,11 +757,126 @@ public:
         if (interiorEdge(k[e[0]], k[e[1]]) && splitEdge(k[e[0]], k[e[1]])) return true;
     bool moved = false;
     for (auto v : k) moved |= optimiseVertex(v);
+    if (!moved && insertVertices && !inTrial_ && worst < 1.0 && std::count_if(k.begin(), k.end(), onBoundary) >= 3)
+      return insertAndRepair(t);
     return moved;
+  }
+
+  // The last resort for a bad tet with three or four boundary vertices that no single change
+  // improves (a wedge whose two boundary faces meet at a bad angle: every split of an interior
+  // edge keeps that angle): a new inner vertex inside it, placed max-min even where that is worse
+  // at first, then the improvement of the tets around it (the boundary's faces kept as they are).
+  // Kept only if the tets that changed end better than those they replaced; else it is undone.
+  bool insertAndRepair(std::int32_t t) {
+    const std::size_t tetsBefore = w_.tets.size(), pointsBefore = w_.points.size();
+    const std::vector<Vec3> pointsBeforeTrial = w_.points;
+    const std::vector<char> aliveBeforeTrial = w_.alive;
+    const auto counters = std::make_tuple(flips, removals, moves, verticesInserted, triangleMoves);
+    if (!splitCavity(t)) return false;
+    const std::int32_t m = std::int32_t(pointsBefore);
+    inTrial_ = true;
+    for (int round = 0; round < 6; ++round) {
+      std::vector<std::int32_t> near;
+      for (std::int32_t a : w_.around[m])
+        for (auto v : w_.tets[a])
+          for (std::int32_t b : w_.around[v]) near.push_back(b);
+      std::sort(near.begin(), near.end());
+      near.erase(std::unique(near.begin(), near.end()), near.end());
+      bool changed = false;
+      for (std::int32_t n : near)
+        if (w_.alive[n] && score_.tet(w_, w_.tets[n]) < 1.0) changed |= work(n);
+      changed |= optimiseVertex(m);
+      if (!changed) break;
+    }
+    inTrial_ = false;
+    const auto touches = [&](const Tet& k) {
+      return std::any_of(k.begin(), k.end(), [&](std::int32_t v) {
+        return std::size_t(v) < pointsBefore && w_.points[v] != pointsBeforeTrial[v];
+      });
+    };
+    double before = 1e300, after = 1e300;
+    for (std::size_t i = 0; i < tetsBefore; ++i)
+      if (aliveBeforeTrial[i] && (!w_.alive[i] || touches(w_.tets[i]))) {
+        const Tet& k = w_.tets[i];
+        before = std::min(before, score_(pointsBeforeTrial[k[0]], pointsBeforeTrial[k[1]], pointsBeforeTrial[k[2]],
+                                         pointsBeforeTrial[k[3]]));
+      }
+    for (std::size_t i = 0; i < w_.tets.size(); ++i)
+      if (w_.alive[i] && (i >= tetsBefore || touches(w_.tets[i]))) after = std::min(after, score_.tet(w_, w_.tets[i]));
+    if (after > before + 1e-9) return true;
+    // Undo: tets only ever get appended or marked dead, so the new ones go and the dead come back.
+    for (std::size_t i = w_.tets.size(); i-- > tetsBefore;)
+      if (w_.alive[i]) w_.remove(std::int32_t(i));
+    w_.tets.resize(tetsBefore);
+    w_.regions.resize(tetsBefore);
+    w_.alive.resize(tetsBefore);
+    for (std::size_t i = 0; i < tetsBefore; ++i)
+      if (aliveBeforeTrial[i] && !w_.alive[i]) {
+        w_.alive[i] = 1;
+        for (auto v : w_.tets[i]) w_.around[v].push_back(std::int32_t(i));
+      }
+    w_.points = pointsBeforeTrial;
+    w_.around.resize(pointsBefore);
+    b_.kind.resize(pointsBefore);
+    b_.fan.resize(pointsBefore);
+    b_.creaseNeighbours.resize(pointsBefore);
+    b_.original.resize(pointsBefore);
+    b_.patches.resize(pointsBefore);
+    b_.maxSlide.resize(pointsBefore);
+    std::tie(flips, removals, moves, verticesInserted, triangleMoves) = counters;
+    return false;
   }
 
   // A max-min move of v alone (no topological change); true if it moved.
   bool moveVertex(std::int32_t v) { return optimiseVertex(v); }
+
+  // A boundary vertex whose triangles have an angle below kBoundaryTriangleAim moves along the
+  // boundary to where their smallest angle is largest, as long as its tets keep meeting the
+  // targets (or, those that miss them, do not get worse): a tet on a boundary triangle of 16°
+  // has a dihedral angle near 16° or near 164° unless its other faces are thin too, so meshes
+  // whose boundary was split by their generator (TetGen's Steiner points) stay stuck without.
+  bool improveBoundaryTriangles(std::int32_t v) {
+    if (b_.kind[v] != VertexKind::Surface) return false;
+    const Vec3 x0 = w_.points[v];
+    const double angleBefore = std::acos(std::clamp(smoother_.fanLargestCos(v, x0), -1.0, 1.0)) * kDeg;
+    if (angleBefore >= kBoundaryTriangleAim) return false;
+    const OwnedStar owned = starOf(w_, v);
+    const Star s = owned.view();
+    auto worstAt = [&](const Vec3& x) {
+      double worst = 1e300;
+      for (const auto& f : s) worst = std::min(worst, score_(x, w_.points[f[0]], w_.points[f[1]], w_.points[f[2]]));
+      return worst;
+    };
+    const double floor = std::min(worstAt(x0), 1.0) - 1e-12;
+    double size = 1e300;
+    Vec3 areaSum = Vec3::Zero();
+    for (const auto& f : s) {
+      for (auto u : f) size = std::min(size, (w_.points[u] - x0).norm());
+      Vec3 area = 0.5 * (w_.points[f[1]] - w_.points[f[0]]).cross(w_.points[f[2]] - w_.points[f[0]]);
+      if (area.dot(x0 - w_.points[f[0]]) < 0) area = -area;
+      areaSum += area;
+    }
+    if (areaSum.norm() == 0) return false;
+    const Vec3 n = areaSum.normalized(), u = n.unitOrthogonal(), w = n.cross(u);
+    std::vector<Vec3> dirs;
+    for (int k = 0; k < 8; ++k) dirs.push_back(std::cos(k * M_PI / 4) * u + std::sin(k * M_PI / 4) * w);
+    auto place = [&](Vec3& x) {
+      x = smoother_.projectBack(v, x);
+      return smoother_.fanStaysNear(v, x);
+    };
+    Vec3 best = x0;
+    double bestScore = angleBefore;
+    // The fan first (cheap); the star only for a place that would be better.
+    auto score = [&](const Vec3& x) {
+      const double angle = std::acos(std::clamp(smoother_.fanLargestCos(v, x), -1.0, 1.0)) * kDeg;
+      return angle > bestScore + 1e-9 && worstAt(x) >= floor ? angle : -1.0;
+    };
+    compassSearch(best, bestScore, size, dirs, place, score);
+    if (!(bestScore > angleBefore + 1e-9)) return false;
+    w_.points[v] = best;
+    ++triangleMoves;
+    return true;
+  }
 
 private:
   bool interiorEdge(std::int32_t a, std::int32_t b) const { return !b_.edgeSet.count(edgeKey(a, b)); }
@@ -763,8 +886,6 @@ private:
   bool splitEdge(std::int32_t c, std::int32_t d) {
     const std::vector<std::int32_t> ring = w_.holding({c, d});
     if (ring.empty() || ring.size() > 12) return false;
-    double before = 1e300;
-    for (std::int32_t t : ring) before = std::min(before, score_.tet(w_, w_.tets[t]));
     const std::int32_t m = std::int32_t(w_.points.size());  // the new vertex's index
     std::vector<Tet> halves;
     for (std::int32_t t : ring)
@@ -774,20 +895,60 @@ private:
           if (v == replaced) v = m;
         halves.push_back(k);
       }
+    return insertVertex(ring, halves, 0.5 * (w_.points[c] + w_.points[d]), (w_.points[d] - w_.points[c]).norm());
+  }
+
+  // Fills t and its neighbours across its inner faces (of its region) from a new inner vertex:
+  // their outer faces, each with the vertex, which goes to the max-min place of the new tets
+  // (valid, but not necessarily better than what they replace).
+  bool splitCavity(std::int32_t t) {
+    const auto nb = [&](std::int32_t tet, int i) {
+      const Tet& k = w_.tets[tet];
+      for (std::int32_t o : w_.holding({k[kTetFaceVertices[i][0]], k[kTetFaceVertices[i][1]], k[kTetFaceVertices[i][2]]}))
+        if (o != tet) return o;
+      return std::int32_t(-1);
+    };
+    std::vector<std::int32_t> cavity{t};
+    for (int i = 0; i < 4; ++i)
+      if (const std::int32_t o = nb(t, i); o >= 0 && w_.regions[o] == w_.regions[t]) cavity.push_back(o);
+    const std::int32_t m = std::int32_t(w_.points.size());
+    std::vector<Tet> filled;
+    for (std::int32_t c : cavity)
+      for (int i = 0; i < 4; ++i) {
+        const std::int32_t o = nb(c, i);
+        if (o >= 0 && std::find(cavity.begin(), cavity.end(), o) != cavity.end()) continue;
+        Tet k = w_.tets[c];
+        k[i] = m;  // the face opposite slot i, with the new vertex in place of the tet's own
+        filled.push_back(k);
+      }
+    const Tet& k = w_.tets[t];
+    double size = 0;
+    for (const auto& e : kTetEdges) size = std::max(size, (w_.points[k[e[0]]] - w_.points[k[e[1]]]).norm());
+    const Vec3 centre = 0.25 * (w_.points[k[0]] + w_.points[k[1]] + w_.points[k[2]] + w_.points[k[3]]);
+    return insertVertex(cavity, filled, centre, size, true);
+  }
+
+  // Replaces the tets `cavity` by `filled` (which use the index of a new vertex), the new vertex
+  // placed by a max-min search from `start`; only if the worst new tet beats the worst replaced
+  // (or, `anyValid`, if no new tet is inverted).
+  bool insertVertex(const std::vector<std::int32_t>& cavity, const std::vector<Tet>& filled, const Vec3& start,
+                    double size, bool anyValid = false) {
+    const std::int32_t m = std::int32_t(w_.points.size());
+    double before = 1e300;
+    for (std::int32_t t : cavity) before = std::min(before, score_.tet(w_, w_.tets[t]));
     auto worstAt = [&](const Vec3& x) {
       double worst = 1e300;
-      for (const Tet& k : halves) {
+      for (const Tet& k : filled) {
         const Vec3* p[4];
         for (int i = 0; i < 4; ++i) p[i] = k[i] == m ? &x : &w_.points[k[i]];
         worst = std::min(worst, score_(*p[0], *p[1], *p[2], *p[3]));
       }
       return worst;
     };
-    Vec3 best = 0.5 * (w_.points[c] + w_.points[d]);
+    Vec3 best = start;
     double bestScore = worstAt(best);
-    compassSearch(best, bestScore, (w_.points[d] - w_.points[c]).norm(), compassDirections(),
-                  [](const Vec3&) { return true; }, worstAt);
-    if (!(bestScore > before + 1e-9)) return false;
+    compassSearch(best, bestScore, size, compassDirections(), [](const Vec3&) { return true; }, worstAt);
+    if (!(bestScore > (anyValid ? 0.0 : before + 1e-9))) return false;
     w_.points.push_back(best);
     w_.around.emplace_back();
     b_.kind.push_back(VertexKind::Inner);
@@ -796,10 +957,9 @@ private:
     b_.original.push_back(best);
     b_.patches.emplace_back();
     b_.maxSlide.push_back(0.0);
-    std::vector<std::int32_t> regions;
-    for (std::int32_t t : ring) regions.insert(regions.end(), 2, w_.regions[t]);
-    for (std::int32_t t : ring) w_.remove(t);
-    for (std::size_t i = 0; i < halves.size(); ++i) w_.add(halves[i], regions[i]);
+    const std::int32_t region = w_.regions[cavity.front()];
+    for (std::int32_t t : cavity) w_.remove(t);
+    for (const Tet& k : filled) w_.add(k, region);
     ++verticesInserted;
     return true;
   }
@@ -820,7 +980,7 @@ private:
   // when the worst new tet beats the worst old one.
   bool removeEdge(std::int32_t a, std::int32_t b) {
     const bool onBoundary = !interiorEdge(a, b);
-    if (onBoundary && !b_.facesListed) return false;
+    if (onBoundary && (!b_.facesListed || inTrial_)) return false;  // a trial's undo keeps the boundary's faces
     const std::vector<std::int32_t> ring = w_.holding({a, b});
     if (onBoundary && ring.size() == 1) return removeCap(a, b, ring[0]);
     if (ring.size() < (onBoundary ? 2u : 3u) || ring.size() > 9) return false;
@@ -1105,6 +1265,7 @@ private:
 
   WorkMesh& w_;
   Boundary& b_;
+  bool inTrial_ = false;  // within insertAndRepair: no second trial, no change of boundary faces
   const Smoother& smoother_;
   const Scorer& score_;
 };
@@ -1267,6 +1428,13 @@ TetSmoothResult smoothTets(const TetMesh& input, const TetSmoothOptions& o, cons
     const Scorer targets{o.targetMinAngle * 1.06, 180.0 - (180.0 - o.targetMaxAngle) * 1.06};
     Improver first(work, boundary, smoother, targets);
     first.insertVertices = o.insertVertices;
+    if (o.moveBoundary)
+      for (int pass = 0; pass < 4; ++pass) {
+        progress.throwIfCancelled();
+        std::size_t moved = 0;
+        for (std::size_t v = 0; v < work.points.size(); ++v) moved += first.improveBoundaryTriangles(std::int32_t(v));
+        if (moved == 0) break;
+      }
     result.metrics.set("improve.passes", improveTets(work, first, targets, &smoother, o.improvePasses, progress, 0.8, 0.9));
     // Then the bulk, with the targets met kept: no ODT in between (it would give the bulk's
     // gains back, as it only guards the worst angles).
@@ -1282,6 +1450,7 @@ TetSmoothResult smoothTets(const TetMesh& input, const TetSmoothOptions& o, cons
     result.metrics.set("improve.boundary_flips", first.boundaryFlips + second.boundaryFlips);
     result.metrics.set("improve.caps_removed", first.capsRemoved + second.capsRemoved);
     result.metrics.set("improve.vertices_inserted", first.verticesInserted + second.verticesInserted);
+    result.metrics.set("improve.boundary_triangle_moves", first.triangleMoves + second.triangleMoves);
     result.metrics.set("improve.bulk_changes", second.flips + second.removals + second.moves + second.boundaryFlips);
   }
   result.mesh = work.toMesh(start, boundary);
