@@ -138,7 +138,7 @@ TetGenerateResult generateOnce(const SurfaceMesh& input, const TetGenerateOption
   distance.reset();
   std::vector<double> values(points.size());
   for (std::size_t i = 0; i < points.size(); ++i) values[i] = o.domain == Domain::Outside ? -sd[i] : sd[i];
-  sd = {};
+  sd = decltype(sd)();  // freed (`= {}` would only clear it)
   cut.keepNegative = o.domain == Domain::Both;
   cut.positiveRegion = o.domain == Domain::Outside ? kRegionOutside : kRegionInside;
   cut.negativeRegion = kRegionOutside;
@@ -156,10 +156,11 @@ TetGenerateResult generateOnce(const SurfaceMesh& input, const TetGenerateOption
   if (mesh.tets.empty())
     throw StageFailure("no tetrahedra: the domain is empty at this depth (the structure may be thinner than a cell of " +
                        std::to_string(rootSize / double(1 << depth)) + "); raise max_depth");
-  points = {};
-  tets = {};
-  values = {};
-  rep.inputPoint = {};
+  // Freed, not cleared (`= {}` keeps a vector's memory), before the surface work.
+  points = decltype(points)();
+  tets = decltype(tets)();
+  values = decltype(values)();
+  rep.inputPoint = decltype(rep.inputPoint)();
 
   // Markers, then the work on the structure's surface: smoothing, angles, flips, repair.
   std::vector<char> onStructure(mesh.points.size(), 0);
