@@ -213,6 +213,11 @@ TEST(TetSmooth, TheTTubuleExampleImprovesWithOdtAloneAndMeetsTheTargetsWithImpro
   const TetSmoothResult r = smooth(m, o);
   const TetQuality q = expectImprovementTargets(r, m);
   EXPECT_LE(r.metrics.number("boundary_hausdorff_relative"), 0.002);
+  // tet.generate's boundary triangles (25°-120°) stay above 25°: the boundary flips and moves
+  // may not trade them for the tets.
+  const TriangleArrays boundaryIn = tetBoundaryArrays(m), boundaryOut = tetBoundaryArrays(r.mesh);
+  const double angleIn = analyzeSurface(boundaryIn.points, boundaryIn.triangles).minAngle;
+  EXPECT_GE(analyzeSurface(boundaryOut.points, boundaryOut.triangles).minAngle, std::min(angleIn, 25.0) - 1e-9);
   std::cout << "t-tubule example: [" << before.minDihedral << "°, " << before.maxDihedral << "°] -> ODT [" << odt.minDihedral
             << "°, " << odt.maxDihedral << "°] -> improved [" << q.minDihedral << "°, " << q.maxDihedral << "°], 1st percentile "
             << q.p01MinDihedral << "°\n";

@@ -1071,7 +1071,7 @@ private:
       const std::int32_t inner = poly[(*closing)[1]];
       faces.newWithB = outerFace(tets[0], inner);
       faces.newWithA = outerFace(tets[1], inner);
-      if (!newFacesKeepTheirSide(faces)) return false;
+      if (!newFacesAcceptable(faces)) return false;
     }
     for (std::int32_t t : ring) w_.remove(t);
     for (const auto& tr : tris)
@@ -1114,13 +1114,7 @@ private:
     auto reversed = [](TetFace x) { return TetFace{x[0], x[2], x[1]}; };
     f.newWithA = reversed(outerFace(k, b));
     f.newWithB = reversed(outerFace(k, a));
-    if (!newFacesKeepTheirSide(f)) return false;
-    auto smallestAngle = [&](const TetFace& x) {
-      const auto ang = triangleAngles(w_.points[x[0]], w_.points[x[1]], w_.points[x[2]]);
-      return std::min({ang[0], ang[1], ang[2]});
-    };
-    const double before = std::min(smallestAngle(b_.faces[f.withA]), smallestAngle(b_.faces[f.withB]));
-    if (std::min(smallestAngle(f.newWithA), smallestAngle(f.newWithB)) < std::min(before, kBoundaryAngleFloor)) return false;
+    if (!newFacesAcceptable(f)) return false;
     w_.remove(t);
     retireBoundaryEdge(a, b, c, d, f);
     ++capsRemoved;
@@ -1153,12 +1147,20 @@ private:
     return true;
   }
 
-  bool newFacesKeepTheirSide(const BoundaryFaces& f) const {
+  // The two new boundary faces of a flip face the way the old ones did, and their smallest angle
+  // stays above the floor (or above the old faces', if lower): the boundary's triangles are part
+  // of the mesh a solver gets, and a tet on a thin one cannot be good.
+  bool newFacesAcceptable(const BoundaryFaces& f) const {
     for (const TetFace& t : {f.newWithA, f.newWithB}) {
       const Vec3 n = (w_.points[t[1]] - w_.points[t[0]]).cross(w_.points[t[2]] - w_.points[t[0]]);
       if (!(n.dot(f.normal) > 0)) return false;
     }
-    return true;
+    auto smallestAngle = [&](const TetFace& x) {
+      const auto ang = triangleAngles(w_.points[x[0]], w_.points[x[1]], w_.points[x[2]]);
+      return std::min({ang[0], ang[1], ang[2]});
+    };
+    const double before = std::min(smallestAngle(b_.faces[f.withA]), smallestAngle(b_.faces[f.withB]));
+    return std::min(smallestAngle(f.newWithA), smallestAngle(f.newWithB)) >= std::min(before, kBoundaryAngleFloor);
   }
 
   // A tet's face opposite one of its vertices, oriented out of the tet.
