@@ -329,3 +329,17 @@ TEST(MolecularSurface, AccessibleSurfacesOfProteinsDoNotCutThemselves) {
     EXPECT_LT(q.maxAngle, 160.0);
   }
 }
+
+// The blobby surface of ubiquitin has necks and handles about as thin as the grid, near saddles
+// of the density; there slivers down to 0.003° and 174° angles were left.
+TEST(MolecularSurface, GaussianSurfaceOfUbiquitinHasGoodAngles) {
+  const auto data = test::sharedData();
+  if (data.empty()) GTEST_SKIP() << "shared/data is not present";
+  auto molecule = readFile(data / "molecule" / "1ubq.pdb").data.get<Molecule>();
+  ASSERT_TRUE(molecule);
+  const SelectedAtoms atoms = selectAtoms(*molecule, {});
+  const SurfaceQuality q = check(surface(atoms.spheres, MolecularSurfaceKind::Gaussian, 0.5).mesh);
+  std::printf("Gaussian surface of 1ubq: angles %.2f..%.2f deg\n", q.minAngle, q.maxAngle);
+  EXPECT_GE(q.minAngle, 20.0);
+  EXPECT_LE(q.maxAngle, 130.0);
+}

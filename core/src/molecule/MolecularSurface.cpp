@@ -357,6 +357,9 @@ MolecularSurfaceResult molecularSurface(const std::vector<Sphere>& atoms, const 
   }
   progress.report(0.35, "marching cubes");
   snapToNodes(field, 0.2);
+  // Near the density's saddles (thin necks and handles) snaps are refused and cut points sit
+  // almost on the nodes: spread them, or the slivers there (down to 0.001°) outlast the repair.
+  if (kind == MolecularSurfaceKind::Gaussian) metrics.set("snap.spread", spreadCloseCuts(field, 0.2));
   TriangleArrays extracted = marchingCubes(field);
   field = {};
   if (extracted.triangles.empty()) throw StageFailure("no surface at this resolution; use a finer grid spacing");
@@ -381,7 +384,12 @@ MolecularSurfaceResult molecularSurface(const std::vector<Sphere>& atoms, const 
   // 3. Quality: the remeshing module's smoothing, isotropic remeshing and angle repair, held
   // within half a cell of the extracted surface, then every vertex onto the exact surface again.
   if (o.improve) {
-    const TriangleArrays reference = toArrays(mesh, false);
+    TriangleArrays reference = toArrays(mesh, false);
+    // The blobby surface is smooth: its extracted vertices projected onto it make a reference
+    // that is exact at the vertices, so the final projection moves less and is undone less often.
+    if (kind == MolecularSurfaceKind::Gaussian)
+      tbb::parallel_for(std::size_t(0), reference.points.size(),
+                        [&](std::size_t n) { reference.points[n] = onSurface(reference.points[n]); });
     const TriangleBvh referenceBvh(reference.points, reference.triangles);
     const ShapeConstraint shape{&referenceBvh, 0.5 * h, &reference};
     // Marching cubes' vertices are bunched at the cell edges: a few smoothing steps spread them out.
