@@ -757,15 +757,14 @@ public:
         if (interiorEdge(k[e[0]], k[e[1]]) && splitEdge(k[e[0]], k[e[1]])) return true;
     bool moved = false;
     for (auto v : k) moved |= optimiseVertex(v);
-    if (!moved && insertVertices && !inTrial_ && worst < 1.0 && std::count_if(k.begin(), k.end(), onBoundary) >= 3)
-      return insertAndRepair(t);
+    if (!moved && insertVertices && !inTrial_ && worst < 1.0) return insertAndRepair(t);
     return moved;
   }
 
-  // The last resort for a bad tet with three or four boundary vertices that no single change
-  // improves (a wedge whose two boundary faces meet at a bad angle: every split of an interior
-  // edge keeps that angle): a new inner vertex inside it, placed max-min even where that is worse
-  // at first, then the improvement of the tets around it (the boundary's faces kept as they are).
+  // The last resort for a bad tet that no single change improves (such as a wedge whose two
+  // boundary faces meet at a bad angle: every split of an interior edge keeps that angle): a new
+  // inner vertex inside it, placed max-min even where that is worse at first, then the
+  // improvement of the tets around it (the boundary's faces kept as they are).
   // Kept only if the tets that changed end better than those they replaced; else it is undone.
   bool insertAndRepair(std::int32_t t) {
     const std::size_t tetsBefore = w_.tets.size(), pointsBefore = w_.points.size();
