@@ -841,24 +841,12 @@ public:
     if (angleBefore >= kBoundaryTriangleAim) return false;
     const OwnedStar owned = starOf(w_, v);
     const Star s = owned.view();
-    auto worstAt = [&](const Vec3& x) {
-      double worst = 1e300;
-      for (const auto& f : s) worst = std::min(worst, score_(x, w_.points[f[0]], w_.points[f[1]], w_.points[f[2]]));
-      return worst;
-    };
-    const double floor = std::min(worstAt(x0), 1.0) - 1e-12;
-    double size = 1e300;
-    Vec3 areaSum = Vec3::Zero();
-    for (const auto& f : s) {
-      for (auto u : f) size = std::min(size, (w_.points[u] - x0).norm());
-      Vec3 area = 0.5 * (w_.points[f[1]] - w_.points[f[0]]).cross(w_.points[f[2]] - w_.points[f[0]]);
-      if (area.dot(x0 - w_.points[f[0]]) < 0) area = -area;
-      areaSum += area;
-    }
+    const double floor = std::min(starWorst(s, x0), 1.0) - 1e-12;
+    double size;
+    Vec3 areaSum;
+    starSizeAndNormal(s, x0, size, areaSum);
     if (areaSum.norm() == 0) return false;
-    const Vec3 n = areaSum.normalized(), u = n.unitOrthogonal(), w = n.cross(u);
-    std::vector<Vec3> dirs;
-    for (int k = 0; k < 8; ++k) dirs.push_back(std::cos(k * M_PI / 4) * u + std::sin(k * M_PI / 4) * w);
+    const std::vector<Vec3> dirs = planeDirections(areaSum.normalized());
     auto place = [&](Vec3& x) {
       x = smoother_.projectBack(v, x);
       return smoother_.fanStaysNear(v, x);
@@ -868,7 +856,7 @@ public:
     // The fan first (cheap); the star only for a place that would be better.
     auto score = [&](const Vec3& x) {
       const double angle = std::acos(std::clamp(smoother_.fanLargestCos(v, x), -1.0, 1.0)) * kDeg;
-      return angle > bestScore + 1e-9 && worstAt(x) >= floor ? angle : -1.0;
+      return angle > bestScore + 1e-9 && starWorst(s, x) >= floor ? angle : -1.0;
     };
     compassSearch(best, bestScore, size, dirs, place, score);
     if (!(bestScore > angleBefore + 1e-9)) return false;
@@ -878,6 +866,34 @@ public:
   }
 
 private:
+  // The worst score of the star s of a vertex placed at x.
+  double starWorst(const Star& s, const Vec3& x) const {
+    double worst = 1e300;
+    for (const auto& f : s) worst = std::min(worst, score_(x, w_.points[f[0]], w_.points[f[1]], w_.points[f[2]]));
+    return worst;
+  }
+
+  // The star's shortest edge from x0 (the scale of a search) and the sum of its opposite faces'
+  // area vectors turned towards x0 (the normal of a boundary vertex's tangent plane).
+  void starSizeAndNormal(const Star& s, const Vec3& x0, double& size, Vec3& areaSum) const {
+    size = 1e300;
+    areaSum = Vec3::Zero();
+    for (const auto& f : s) {
+      for (auto u : f) size = std::min(size, (w_.points[u] - x0).norm());
+      Vec3 area = 0.5 * (w_.points[f[1]] - w_.points[f[0]]).cross(w_.points[f[2]] - w_.points[f[0]]);
+      if (area.dot(x0 - w_.points[f[0]]) < 0) area = -area;
+      areaSum += area;
+    }
+  }
+
+  // Eight directions in the plane normal to the unit vector n.
+  static std::vector<Vec3> planeDirections(const Vec3& n) {
+    const Vec3 u = n.unitOrthogonal(), w = n.cross(u);
+    std::vector<Vec3> dirs;
+    for (int k = 0; k < 8; ++k) dirs.push_back(std::cos(k * M_PI / 4) * u + std::sin(k * M_PI / 4) * w);
+    return dirs;
+  }
+
   bool interiorEdge(std::int32_t a, std::int32_t b) const { return !b_.edgeSet.count(edgeKey(a, b)); }
 
   // Splits the interior edge (c, d) at a new inner vertex, each tet of its ring into two, when a
@@ -1222,20 +1238,11 @@ private:
     if (kind == VertexKind::Corner) return false;
     const OwnedStar owned = starOf(w_, v);
     const Star s = owned.view();
-    auto worstAt = [&](const Vec3& x) {
-      double worst = 1e300;
-      for (const auto& f : s) worst = std::min(worst, score_(x, w_.points[f[0]], w_.points[f[1]], w_.points[f[2]]));
-      return worst;
-    };
+    auto worstAt = [&](const Vec3& x) { return starWorst(s, x); };
     const Vec3 x0 = w_.points[v];
-    double size = 1e300;
-    Vec3 areaSum = Vec3::Zero();
-    for (const auto& f : s) {
-      for (auto u : f) size = std::min(size, (w_.points[u] - x0).norm());
-      Vec3 area = 0.5 * (w_.points[f[1]] - w_.points[f[0]]).cross(w_.points[f[2]] - w_.points[f[0]]);
-      if (area.dot(x0 - w_.points[f[0]]) < 0) area = -area;
-      areaSum += area;
-    }
+    double size;
+    Vec3 areaSum;
+    starSizeAndNormal(s, x0, size, areaSum);
     std::vector<Vec3> dirs;
     if (kind == VertexKind::Inner) {
       dirs = compassDirections();
@@ -1245,8 +1252,7 @@ private:
       dirs = {d, -d};
     } else {
       if (areaSum.norm() == 0) return false;
-      const Vec3 n = areaSum.normalized(), u = n.unitOrthogonal(), w = n.cross(u);
-      for (int k = 0; k < 8; ++k) dirs.push_back(std::cos(k * M_PI / 4) * u + std::sin(k * M_PI / 4) * w);
+      dirs = planeDirections(areaSum.normalized());
     }
     Vec3 best = x0;
     double bestScore = worstAt(x0);
