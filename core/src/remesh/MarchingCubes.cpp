@@ -539,7 +539,7 @@ TriangleArrays marchingCubes(const ScalarGrid& field, const Progress* progress) 
   for (Slab& s : slabs) {
     vertices.insert(vertices.end(), s.vertices.begin(), s.vertices.end());
     triangleCount += s.triangles.size();
-    s.vertices = {};
+    s.vertices = decltype(s.vertices)();  // freed (`= {}` would only clear it)
   }
   std::sort(vertices.begin(), vertices.end(), [](const CubeVertex& a, const CubeVertex& b) { return a.key < b.key; });
   vertices.erase(std::unique(vertices.begin(), vertices.end(), [](const CubeVertex& a, const CubeVertex& b) { return a.key == b.key; }),

@@ -195,7 +195,7 @@ BccLattice buildBccLattice(const Octree& octree, bool boundaryFaces, const Progr
   detail::reserveHuge(lattice.tets, total);
   for (auto& l : perChunk) {
     lattice.tets.insert(lattice.tets.end(), l.begin(), l.end());
-    l = {};
+    l = std::vector<Tet>();  // freed (`= {}` would only clear it)
   }
   return lattice;
 }
