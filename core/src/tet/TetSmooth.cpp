@@ -4,6 +4,8 @@
 #include <bimesh/quality/Quality.h>
 #include <bimesh/tet/TetSmooth.h>
 
+#include "tet/VertexClasses.h"
+
 #include <tbb/parallel_for.h>
 
 #include <Eigen/Dense>
@@ -643,23 +645,12 @@ private:
 
 // Greedy colouring of vertices (no two of a tet share a colour).
 std::vector<std::vector<std::int32_t>> colourClasses(const WorkMesh& w, const Boundary& b) {
-  const std::size_t n = w.points.size();
-  std::vector<int> colour(n, -1);
-  std::vector<std::vector<std::int32_t>> classes;
-  std::vector<char> taken;
-  for (std::size_t v = 0; v < n; ++v) {
-    if (w.around[v].empty() || b.kind[v] == VertexKind::Corner) continue;
-    taken.assign(classes.size() + 1, 0);
-    for (std::int32_t t : w.around[v])
-      for (auto u : w.tets[t])
-        if (colour[u] >= 0) taken[colour[u]] = 1;
-    int c = 0;
-    while (taken[c]) ++c;
-    colour[v] = c;
-    if (c == int(classes.size())) classes.emplace_back();
-    classes[c].push_back(std::int32_t(v));
-  }
-  return classes;
+  return tet::vertexClasses(
+      w.points.size(), [&](std::size_t v) { return !w.around[v].empty() && b.kind[v] != VertexKind::Corner; },
+      [&](std::size_t v, auto visit) {
+        for (std::int32_t t : w.around[v])
+          for (auto u : w.tets[t]) visit(u);
+      });
 }
 
 // ---- Improvement ----------------------------------------------------------------------------

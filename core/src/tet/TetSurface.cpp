@@ -2,6 +2,8 @@
 
 #include <bimesh/quality/Quality.h>
 
+#include "tet/VertexClasses.h"
+
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_reduce.h>
 
@@ -158,20 +160,12 @@ struct Work {
       else
         for (auto v : mesh.faces[f]) fixed[v] = 1;
     }
-    std::vector<int> colour(mesh.points.size(), -1);
-    std::vector<char> taken;
-    for (std::size_t v = 0; v < mesh.points.size(); ++v) {
-      if (!movable(v)) continue;
-      taken.assign(classes.size() + 1, 0);
-      for (std::int32_t k = inc.offsets[v]; k < inc.offsets[v + 1]; ++k)
-        for (auto u : mesh.tets[inc.tets[k]])
-          if (colour[u] >= 0) taken[colour[u]] = 1;
-      int c = 0;
-      while (taken[c]) ++c;
-      colour[v] = c;
-      if (c == int(classes.size())) classes.emplace_back();
-      classes[c].push_back(std::int32_t(v));
-    }
+    classes = vertexClasses(
+        mesh.points.size(), [&](std::size_t v) { return movable(v); },
+        [&](std::size_t v, auto visit) {
+          for (std::int32_t k = inc.offsets[v]; k < inc.offsets[v + 1]; ++k)
+            for (auto u : mesh.tets[inc.tets[k]]) visit(u);
+        });
   }
 
   // Calls move(v) for every movable vertex, class by class; returns how many moved.
