@@ -1430,7 +1430,10 @@ TetSmoothResult smoothTets(const TetMesh& input, const TetSmoothOptions& o, cons
       for (int pass = 0; pass < 4; ++pass) {
         progress.throwIfCancelled();
         std::size_t moved = 0;
-        for (std::size_t v = 0; v < work.points.size(); ++v) moved += first.improveBoundaryTriangles(std::int32_t(v));
+        for (std::size_t v = 0; v < work.points.size(); ++v) {
+          if ((v & 4095) == 0) progress.throwIfCancelled();
+          moved += first.improveBoundaryTriangles(std::int32_t(v));
+        }
         if (moved == 0) break;
       }
     result.metrics.set("improve.passes", improveTets(work, first, targets, &smoother, o.improvePasses, progress, 0.8, 0.9));

@@ -481,8 +481,9 @@ std::size_t flipSurfaceEdges(TetMesh& mesh, const std::vector<char>& onStructure
     std::sort(edges.begin(), edges.end());
     edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
     std::size_t flipped = 0;
-    for (std::uint64_t e : edges) {
-      const std::int32_t v = std::int32_t(e >> 32), x = std::int32_t(e & 0xffffffffu);
+    for (std::size_t i = 0; i < edges.size(); ++i) {
+      if ((i & 4095) == 0) progress.throwIfCancelled();  // a pass over a big surface takes seconds
+      const std::int32_t v = std::int32_t(edges[i] >> 32), x = std::int32_t(edges[i] & 0xffffffffu);
       if (fixed[v] || fixed[x] || valence(v) < 5 || valence(x) < 5) continue;
       if (rule == FlipRule::Valence && std::max(valence(v), valence(x)) < 10) continue;
       // The tets around v-x; for each of their other vertices (the ring), the tets it is in.
