@@ -6,6 +6,8 @@
 
 #include <bimesh/geometry/SelfIntersection.h>
 #include <bimesh/geometry/SurfaceDistance.h>
+#include <bimesh/geometry/TriangleBvh.h>
+#include <bimesh/geometry/WindingNumber.h>
 #include <bimesh/io/MeshIO.h>
 #include <bimesh/quality/Quality.h>
 #include <bimesh/remesh/Remesh.h>
@@ -187,6 +189,74 @@ TEST(Remesh, DendriteD001At256KeepsTheAngleBounds) {
   EXPECT_TRUE(q.closed && q.manifold && q.consistentlyOriented);
   EXPECT_GE(q.minAngle, 25.0);
   EXPECT_LE(q.maxAngle, 120.0);
+}
+
+// The input's distance to the output where a grid of `cell` can hold the input: at samples with
+// a ball of one cell across inside the winding number's solid and one outside, both touching it.
+// Sheets and gaps thinner than a cell, and flaps with the same side both ways (inside the solid
+// or doubled), are left out and counted.
+struct ResolvedDistance {
+  double maxInputToOutput = 0;
+  std::size_t samples = 0, unresolved = 0;
+};
+
+ResolvedDistance inputToOutputWhereResolved(const TriangleArrays& input, const TriangleArrays& output, double cell) {
+  const TriangleBvh inputTree(input.points, input.triangles), outputTree(output.points, output.triangles);
+  const FastWindingNumber winding(input.points, input.triangles);
+  auto inside = [&](const Vec3& p) { return std::abs(winding(p)) >= 0.5; };
+  const double radius = 0.5 * cell;
+  ResolvedDistance r;
+  for (const Vec3& s : sampleSurface(input, 20000, 12345)) {
+    ++r.samples;
+    const Triangle& t = input.triangles[inputTree.closest(s).triangle];
+    const Vec3 normal = (input.points[t[1]] - input.points[t[0]]).cross(input.points[t[2]] - input.points[t[0]]);
+    if (normal.isZero()) {
+      ++r.unresolved;
+      continue;
+    }
+    const Vec3 n = normal.normalized();
+    const bool plusInside = inside(s + 1e-4 * cell * n);
+    const Vec3 inward = plusInside ? n : Vec3(-n);
+    const Vec3 ballIn = s + radius * inward, ballOut = s - radius * inward;
+    const double clear = 0.81 * radius * radius;  // within a tenth of the radius of touching
+    if (plusInside == inside(s - 1e-4 * cell * n) || !inside(ballIn) || inside(ballOut) ||
+        inputTree.closest(ballIn).distanceSquared < clear || inputTree.closest(ballOut).distanceSquared < clear) {
+      ++r.unresolved;
+      continue;
+    }
+    r.maxInputToOutput = std::max(r.maxInputToOutput, std::sqrt(outputTree.closest(s).distanceSquared));
+  }
+  return r;
+}
+
+// The contour-tiled dendrite d001 at the default resolution. Its input is up to 7.9 cells from the
+// result, but only where no grid can follow it: a flange of the top contour at z = 8.02 that
+// tapers from a quarter of a cell to 0.0025 of one, and a crack half a cell wide that the grid
+// bridges. Where the input is a cell thick both ways it stays within a cell. The other way the
+// fit to the input's samples had moved vertices into a notch 1.09 cells from the input.
+TEST(Remesh, DendriteD001StaysWithinACellWhereTheGridResolvesIt) {
+  const auto data = test::sharedData();
+  if (data.empty()) GTEST_SKIP() << "shared/data is not present";
+  const ReadResult read = readFile(data / "surface-bio/mesh_tools_d001_dendrite_volrover.obj");
+  const SurfaceMesh& in = *read.data.get<SurfaceMesh>();
+  const TriangleArrays input = toArrays(in, false);
+  ProgressSink sink;
+  const RemeshResult r = remeshSurface(in, RemeshOptions{}, Progress(sink));
+  const TriangleArrays out = toArrays(r.mesh);
+  const SurfaceQuality q = analyzeSurface(out.points, out.triangles);
+  EXPECT_TRUE(q.closed && q.manifold && q.consistentlyOriented);
+  EXPECT_GT(q.volume, 0.0);
+  EXPECT_GE(q.minAngle, 25.0);
+  EXPECT_LE(q.maxAngle, 120.0);
+  EXPECT_EQ(findSelfIntersections(out.points, out.triangles, 10).size(), 0u);
+  const double cell = r.metrics.number("grid.cell");
+  ASSERT_GT(cell, 0);
+  const SurfaceDistanceResult d = surfaceDistance(out, input, 100000, 12345);
+  EXPECT_LE(d.maxAtoB, cell) << "output to input: " << d.maxAtoB / cell << " cells";
+  const ResolvedDistance resolved = inputToOutputWhereResolved(input, out, cell);
+  EXPECT_LE(resolved.maxInputToOutput, cell) << resolved.maxInputToOutput / cell << " cells";
+  // 26% of the samples (every vertex is one, crowded in the tiled slivers) are left out.
+  EXPECT_LT(resolved.unresolved, resolved.samples / 3) << "the measure should leave out only the thin parts";
 }
 
 class RemeshSharedData : public ::testing::TestWithParam<std::tuple<const char*, std::int64_t>> {};

@@ -692,12 +692,15 @@ FitReport fitToPoints(SurfaceMesh& mesh, const std::vector<Vec3>& points, const 
     return w;
   };
   const double tol2 = tolerance * tolerance;
-  // The star of v stays near the input: its face centres and edge midpoints within tolerance.
+  // The star of v stays near the input: its corners (the moved vertex too), face centres, edge
+  // midpoints and points between centre and corners within tolerance. Centres and midpoints
+  // alone let a moved vertex dig a notch 1.1 cells into the contour-tiled dendrite d001.
   auto starNearInput = [&](VH v) {
     for (FH f : mesh.vf_range(v)) {
       auto fv = faceVertices(mesh, f);
       const Vec3 a = mesh.position(fv[0]), b = mesh.position(fv[1]), c = mesh.position(fv[2]);
-      for (const Vec3& p : {Vec3((a + b + c) / 3.0), Vec3(0.5 * (a + b)), Vec3(0.5 * (b + c)), Vec3(0.5 * (c + a))})
+      for (const Vec3& p : {a, b, c, Vec3((a + b + c) / 3.0), Vec3(0.5 * (a + b)), Vec3(0.5 * (b + c)), Vec3(0.5 * (c + a)),
+                            Vec3((4 * a + b + c) / 6.0), Vec3((a + 4 * b + c) / 6.0), Vec3((a + b + 4 * c) / 6.0)})
         if (input.closest(p, tol2).triangle < 0) return false;
     }
     return true;
