@@ -8,7 +8,7 @@
 
 #include <algorithm>
 #include <optional>
-#include <unordered_map>
+#include <limits>
 
 namespace bimesh::molecule {
 namespace {
@@ -45,9 +45,10 @@ Vec3 faceNormal(const SurfaceMesh& mesh, SurfaceMesh::FaceHandle f) {
 // Whether a change would make the surface cut through itself. Local checks (no triangle turns
 // over) miss triangles that are not neighbours: in a crevice the grid did not resolve, the two
 // sides lie a fraction of an edge apart, and a move, split, collapse or flip on one side can
-// push a triangle through the other. The triangles are kept in cells of about an edge; a
-// change puts its new triangles in, and entries of triangles that have moved or gone since are
-// told apart by their current bounding box.
+// push a triangle through the other. The triangles are listed in a grid of cells of two edges
+// over the mesh's box (clamped at its border), and each one's current bounding box is kept: a
+// change lists the triangles it alters in the cells their new box reaches and their old one
+// did not. Entries of triangles that have moved or gone since are told apart by that box.
 class ClashGuard {
 public:
   using VH = SurfaceMesh::VertexHandle;
@@ -57,17 +58,58 @@ public:
 
   ClashGuard(SurfaceMesh& mesh, double cell) : mesh_(mesh), cell_(cell) { rebuild(); }
 
-  // After garbage collection (faces renumbered) or changes made elsewhere.
+  // After garbage collection (faces renumbered) or changes made elsewhere: the grid is laid
+  // over the mesh's box again and the triangles sorted into it.
   void rebuild() {
-    cells_.clear();
-    for (auto f : mesh_.faces()) add(f);
+    BoundingBox box;
+    for (auto v : mesh_.vertices()) box.extend(mesh_.position(v));
+    if (box.empty()) box.extend(Vec3::Zero());
+    // At most ~16 M cells; moves beyond the box land in its border cells.
+    const Vec3 size = box.size() + Vec3::Constant(4 * cell_);
+    cellSize_ = std::max({2 * cell_, 1e-9, std::cbrt(size.prod() / double(1 << 24))});
+    origin_ = box.min - Vec3::Constant(2 * cellSize_);
+    for (int k = 0; k < 3; ++k) dims_[std::size_t(k)] = int(std::floor(size[k] / cellSize_)) + 1;
+    const std::size_t cells = std::size_t(dims_[0]) * std::size_t(dims_[1]) * std::size_t(dims_[2]);
+    faces_.assign(mesh_.n_faces(), FaceEntry{});
+    ranges_.assign(mesh_.n_faces(), CellRange{});
+    for (auto f : mesh_.faces()) {
+      const auto box = bounds(corners(f));
+      faces_[std::size_t(f.idx())].box = FloatBox(box);
+      ranges_[std::size_t(f.idx())] = cellRange(box);
+    }
+    start_.assign(cells + 1, 0);
+    for (auto f : mesh_.faces()) forCells(ranges_[std::size_t(f.idx())], [&](std::size_t c) { ++start_[c + 1]; });
+    for (std::size_t c = 0; c < cells; ++c) start_[c + 1] += start_[c];
+    listed_.resize(start_[cells]);
+    // Filled with start_[c] as the cursor, which leaves it at the start of c + 1.
+    for (auto f : mesh_.faces())
+      forCells(ranges_[std::size_t(f.idx())], [&](std::size_t c) { listed_[start_[c]++] = std::uint32_t(f.idx()); });
+    for (std::size_t c = cells; c > 0; --c) start_[c] = start_[c - 1];
+    start_[0] = 0;
+    added_.assign(cells, -1);
+    addedNodes_.clear();
   }
   void addAround(VH v) {
     for (auto f : mesh_.vf_range(v)) add(f);
   }
   void add(FH f) {
-    const auto [lo, hi] = bounds(corners(f));
-    forCells(lo, hi, [&](std::int64_t key) { cells_[key].push_back(f.idx()); });
+    const std::size_t n = std::size_t(f.idx());
+    if (faces_.size() <= n) {
+      faces_.resize(n + 1, FaceEntry{});
+      ranges_.resize(n + 1, CellRange{});
+    }
+    const auto box = bounds(corners(f));
+    faces_[n].box = FloatBox(box);
+    const CellRange range = cellRange(box), listed = ranges_[n];
+    for (int z = range.lo[2]; z <= range.hi[2]; ++z)
+      for (int y = range.lo[1]; y <= range.hi[1]; ++y)
+        for (int x = range.lo[0]; x <= range.hi[0]; ++x) {
+          if (listed.contains({x, y, z})) continue;  // listed there already
+          const std::size_t c = (std::size_t(z) * std::size_t(dims_[1]) + std::size_t(y)) * std::size_t(dims_[0]) + std::size_t(x);
+          addedNodes_.push_back({f.idx(), added_[c]});
+          added_[c] = std::int32_t(addedNodes_.size() - 1);
+        }
+    ranges_[n] = range;
   }
 
   // v moved to q.
@@ -125,17 +167,6 @@ public:
   static std::pair<Vec3, Vec3> bounds(const Corners& t) {
     return {t[0].cwiseMin(t[1]).cwiseMin(t[2]), t[0].cwiseMax(t[1]).cwiseMax(t[2])};
   }
-  template <class F>
-  void forCells(const Vec3& lo, const Vec3& hi, F&& f) const {
-    std::array<std::int64_t, 3> a, b;
-    for (int k = 0; k < 3; ++k) {
-      a[std::size_t(k)] = std::int64_t(std::floor(lo[k] / cell_));
-      b[std::size_t(k)] = std::int64_t(std::floor(hi[k] / cell_));
-    }
-    for (std::int64_t x = a[0]; x <= b[0]; ++x)
-      for (std::int64_t y = a[1]; y <= b[1]; ++y)
-        for (std::int64_t z = a[2]; z <= b[2]; ++z) f(((x & 0x1fffff) << 42) | ((y & 0x1fffff) << 21) | (z & 0x1fffff));
-  }
   static bool overlap(const std::pair<Vec3, Vec3>& x, const std::pair<Vec3, Vec3>& y) {
     return (x.first.array() <= y.second.array()).all() && (y.first.array() <= x.second.array()).all();
   }
@@ -151,28 +182,46 @@ public:
     for (std::size_t i = 0; i < made.size(); ++i)
       for (std::size_t j = i + 1; j < made.size(); ++j)
         if (trianglesIntersect(made[i], made[j]) && ++found >= limit) return found;
-    if (seen_.size() < mesh_.n_faces()) seen_.resize(mesh_.n_faces(), 0);
-    const std::uint32_t skip = ++stamp_;
-    for (FH f : replaced) seen_[std::size_t(f.idx())] = skip;
-    for (const Corners& t : made) {
-      const auto box = bounds(t);
-      const std::uint32_t tested = ++stamp_;
-      forCells(box.first, box.second, [&](std::int64_t key) {
-        if (found >= limit) return;
-        const auto cell = cells_.find(key);
-        if (cell == cells_.end()) return;
-        for (int n : cell->second) {
-          const FH f(n);
-          if (std::size_t(n) >= mesh_.n_faces() || mesh_.status(f).deleted()) continue;
-          std::uint32_t& mark = seen_[std::size_t(n)];
-          if (mark == skip || mark == tested) continue;
-          mark = tested;
-          const Corners other = corners(f);
-          if (overlap(box, bounds(other)) && trianglesIntersect(t, other) && ++found >= limit) return;
-        }
-      });
-      if (found >= limit) return found;
+    if (made.empty()) return found;
+    if (faces_.size() < mesh_.n_faces()) {
+      faces_.resize(mesh_.n_faces(), FaceEntry{});
+      ranges_.resize(mesh_.n_faces(), CellRange{});
     }
+    if (stamp_ > std::numeric_limits<std::uint32_t>::max() - 2) {  // stamps would repeat
+      for (FaceEntry& entry : faces_) entry.mark = 0;
+      stamp_ = 0;
+    }
+    const std::uint32_t skip = ++stamp_;
+    for (FH f : replaced) faces_[std::size_t(f.idx())].mark = skip;
+    // The mesh's triangles near any of `made`, each once, against each of `made` near it.
+    std::vector<std::pair<Vec3, Vec3>>& boxes = madeBoxes_;
+    boxes.clear();
+    std::pair<Vec3, Vec3> all = bounds(made[0]);
+    for (const Corners& t : made) {
+      boxes.push_back(bounds(t));
+      all = {all.first.cwiseMin(boxes.back().first), all.second.cwiseMax(boxes.back().second)};
+    }
+    const FloatBox near(all);
+    const std::uint32_t tested = ++stamp_;
+    auto test = [&](std::uint32_t n) {
+      FaceEntry& entry = faces_[n];
+      if (entry.mark == skip || entry.mark == tested) return false;
+      entry.mark = tested;
+      const FH f{int(n)};
+      if (!entry.box.overlaps(near) || mesh_.status(f).deleted()) return false;
+      const Corners other = corners(f);
+      const auto box = bounds(other);
+      for (std::size_t i = 0; i < made.size(); ++i)
+        if (overlap(boxes[i], box) && trianglesIntersect(made[i], other) && ++found >= limit) return true;
+      return false;
+    };
+    forCells(cellRange(all), [&](std::size_t c) {
+      if (found >= limit) return;
+      for (std::uint32_t k = start_[c]; k < start_[c + 1]; ++k)
+        if (test(listed_[k])) return;
+      for (std::int32_t k = added_[c]; k >= 0; k = addedNodes_[std::size_t(k)].next)
+        if (test(std::uint32_t(addedNodes_[std::size_t(k)].face))) return;
+    });
     return found;
   }
 
@@ -206,10 +255,68 @@ public:
   }
 
 private:
+  // Cells [lo, hi] per axis.
+  struct CellRange {
+    std::array<int, 3> lo{0, 0, 0}, hi{-1, -1, -1};
+    bool contains(const std::array<int, 3>& c) const {
+      return lo[0] <= c[0] && c[0] <= hi[0] && lo[1] <= c[1] && c[1] <= hi[1] && lo[2] <= c[2] && c[2] <= hi[2];
+    }
+  };
+  // A box in floats rounded outward (a quick first test; the exact one follows).
+  struct FloatBox {
+    std::array<float, 3> lo{kHuge, kHuge, kHuge}, hi{-kHuge, -kHuge, -kHuge};  // empty: overlaps nothing
+    FloatBox() = default;
+    explicit FloatBox(const std::pair<Vec3, Vec3>& box) {
+      for (std::size_t k = 0; k < 3; ++k) {
+        lo[k] = float(box.first[int(k)]);
+        if (double(lo[k]) > box.first[int(k)]) lo[k] = std::nextafter(lo[k], -kHuge);
+        hi[k] = float(box.second[int(k)]);
+        if (double(hi[k]) < box.second[int(k)]) hi[k] = std::nextafter(hi[k], kHuge);
+      }
+    }
+    bool overlaps(const FloatBox& o) const {
+      return lo[0] <= o.hi[0] && o.lo[0] <= hi[0] && lo[1] <= o.hi[1] && o.lo[1] <= hi[1] && lo[2] <= o.hi[2] && o.lo[2] <= hi[2];
+    }
+  };
+  static constexpr float kHuge = std::numeric_limits<float>::infinity();
+  struct FaceEntry {
+    FloatBox box;            // its current bounding box
+    std::uint32_t mark = 0;  // stamp of the last query that tested it
+  };
+  struct AddedNode {
+    int face;
+    std::int32_t next;  // the cell's next added face, or -1
+  };
+
+  CellRange cellRange(const std::pair<Vec3, Vec3>& box) const {
+    CellRange r;
+    for (std::size_t k = 0; k < 3; ++k) {
+      auto at = [&](double x) { return int(std::clamp(std::floor((x - origin_[int(k)]) / cellSize_), 0.0, double(dims_[k] - 1))); };
+      r.lo[k] = at(box.first[int(k)]);
+      r.hi[k] = at(box.second[int(k)]);
+    }
+    return r;
+  }
+  template <class F>
+  void forCells(const CellRange& r, F&& f) const {
+    for (int z = r.lo[2]; z <= r.hi[2]; ++z)
+      for (int y = r.lo[1]; y <= r.hi[1]; ++y) {
+        const std::size_t row = (std::size_t(z) * std::size_t(dims_[1]) + std::size_t(y)) * std::size_t(dims_[0]);
+        for (int x = r.lo[0]; x <= r.hi[0]; ++x) f(row + std::size_t(x));
+      }
+  }
+
   SurfaceMesh& mesh_;
   double cell_;
-  std::unordered_map<std::int64_t, std::vector<int>> cells_;
-  std::vector<std::uint32_t> seen_;
+  double cellSize_ = 1;
+  Vec3 origin_ = Vec3::Zero();
+  std::array<int, 3> dims_{1, 1, 1};
+  std::vector<FaceEntry> faces_;
+  std::vector<CellRange> ranges_;  // per face, the cells it is listed in
+  std::vector<std::pair<Vec3, Vec3>> madeBoxes_;
+  std::vector<std::uint32_t> start_, listed_;  // per cell, the faces listed at the last rebuild (CSR)
+  std::vector<std::int32_t> added_;            // per cell, the last face added since, into addedNodes_
+  std::vector<AddedNode> addedNodes_;
   std::uint32_t stamp_ = 0;
 };
 
