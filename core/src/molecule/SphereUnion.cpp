@@ -339,37 +339,41 @@ bool SphereUnion::patchDistance(const Vec3& p, Owner owner, double& distance, Ve
 
 SphereUnion::Nearest SphereUnion::nearest(const Vec3& p, double radius, std::int64_t* hint, double closeEnough) const {
   Nearest best;
+  auto boundAt = [&](std::int64_t sample, double distance2) {
+    best.distance = std::sqrt(distance2);
+    best.point = samples_[std::size_t(sample)];
+    best.spheres = spheresOf(owners_[std::size_t(sample)]);
+    best.bound = true;
+    return best;
+  };
   // The nearest sample is within the lattice's covering radius (< spacing) of the nearest
   // point's patch, so that patch has a sample within nearest + 2 spacings.
   double reach = radius + 2 * spacing_;
-  if (hint && *hint >= 0) reach = std::min(reach, (samples_[std::size_t(*hint)] - p).norm() + 2 * spacing_);
-  struct Near {
-    double distance2;
-    std::uint32_t sample;
-  };
-  thread_local std::vector<Near> buffer;
-  std::vector<Near>& near = buffer;  // one thread-local lookup, not one per sample
-  near.clear();
-  double nearest2 = reach * reach;
+  if (hint && *hint >= 0) {
+    const double hint2 = (samples_[std::size_t(*hint)] - p).squaredNorm();
+    // Close enough already: no search (the usual case for neighbouring queries).
+    if (hint2 < closeEnough * closeEnough) return boundAt(*hint, hint2);
+    reach = std::min(reach, std::sqrt(hint2) + 2 * spacing_);
+  }
+  // The nearest sample, in a ball that grows until it holds one: the ball of `reach` would give
+  // the same one (on a tie, the last in cell order) after scanning more.
+  const double reach2 = reach * reach;
+  double nearest2 = reach2;
   std::int64_t nearestSample = -1;
-  sampleCells_.forEachNear(p, reach, [&](std::uint32_t k, const Vec3& sample) {
-    const double d2 = (sample - p).squaredNorm();
-    if (d2 > reach * reach) return;
-    near.push_back({d2, k});
-    if (d2 <= nearest2) {
-      nearest2 = d2;
-      nearestSample = k;
-    }
-  });
+  for (double r = std::min(reach, 2 * spacing_);; r = std::min(reach, 2 * r)) {
+    const double r2 = std::min(r * r, reach2);
+    sampleCells_.forEachNear(p, r, [&](std::uint32_t k, const Vec3& sample) {
+      const double d2 = (sample - p).squaredNorm();
+      if (d2 <= r2 && d2 <= nearest2) {
+        nearest2 = d2;
+        nearestSample = k;
+      }
+    });
+    if (nearestSample >= 0 || r >= reach) break;
+  }
   if (hint) *hint = nearestSample;
   if (nearestSample < 0) return best;
-  if (nearest2 < closeEnough * closeEnough) {  // a boundary point this close: enough for the caller
-    best.distance = std::sqrt(nearest2);
-    best.point = samples_[std::size_t(nearestSample)];
-    best.spheres = spheresOf(owners_[std::size_t(nearestSample)]);
-    best.bound = true;
-    return best;
-  }
+  if (nearest2 < closeEnough * closeEnough) return boundAt(nearestSample, nearest2);  // enough for the caller
   const double candidate = std::sqrt(nearest2) + 2 * spacing_;
   std::array<Owner, 24> seen;
   std::size_t seenCount = 0;
@@ -384,14 +388,20 @@ SphereUnion::Nearest SphereUnion::nearest(const Vec3& p, double radius, std::int
       best.spheres = spheresOf(o);
     }
   };
-  for (const Near& n : near) {
-    if (n.distance2 > candidate * candidate) continue;
-    const Owner o = owners_[n.sample];
+  // The samples within `candidate` (and `reach`), in cell order. Those of one patch mostly
+  // follow each other: a repeat of the last patch is skipped at once.
+  Owner last{Patch::Sphere, std::numeric_limits<std::uint32_t>::max()};
+  sampleCells_.forEachNear(p, std::min(candidate, reach), [&](std::uint32_t k, const Vec3& sample) {
+    const double d2 = (sample - p).squaredNorm();
+    if (d2 > reach2 || d2 > candidate * candidate) return;
+    const Owner o = owners_[k];
+    if (o == last) return;
+    last = o;
     consider(o);
     // A sphere's exposed part may be too small to hold a sample of its own; its arcs have some.
     if (o.patch == Patch::Arc)
       for (std::uint32_t sphere : arcs_[o.index].spheres) consider({Patch::Sphere, sphere});
-  }
+  });
   return best;
 }
 

@@ -87,7 +87,8 @@ public:
   Nearest nearestOnCrease(const Vec3& p, std::uint32_t a, std::uint32_t b) const;
   // The nearest boundary point to p if one is within `radius`. `hint`, when not null, is a
   // sample index from a query at a nearby point (or -1): it narrows the search, and is updated.
-  // When some boundary point is within `closeEnough`, that one is returned (marked bound).
+  // When a boundary point is within `closeEnough` (the hint's sample, else the nearest sample),
+  // that one is returned, marked bound: not necessarily the nearest.
   Nearest nearest(const Vec3& p, double radius, std::int64_t* hint = nullptr, double closeEnough = 0) const;
 
 private:
