@@ -6,8 +6,6 @@
 
 #include <bimesh/geometry/SelfIntersection.h>
 #include <bimesh/geometry/SurfaceDistance.h>
-#include <bimesh/geometry/TriangleBvh.h>
-#include <bimesh/geometry/WindingNumber.h>
 #include <bimesh/io/MeshIO.h>
 #include <bimesh/quality/Quality.h>
 #include <bimesh/remesh/Remesh.h>
@@ -191,42 +189,28 @@ TEST(Remesh, DendriteD001At256KeepsTheAngleBounds) {
   EXPECT_LE(q.maxAngle, 120.0);
 }
 
-// The input's distance to the output where a grid of `cell` can hold the input: at samples with
-// a ball of one cell across inside the winding number's solid and one outside, both touching it.
-// Sheets and gaps thinner than a cell, and flaps with the same side both ways (inside the solid
-// or doubled), are left out and counted.
-struct ResolvedDistance {
-  double maxInputToOutput = 0;
-  std::size_t samples = 0, unresolved = 0;
-};
-
-ResolvedDistance inputToOutputWhereResolved(const TriangleArrays& input, const TriangleArrays& output, double cell) {
-  const TriangleBvh inputTree(input.points, input.triangles), outputTree(output.points, output.triangles);
-  const FastWindingNumber winding(input.points, input.triangles);
-  auto inside = [&](const Vec3& p) { return std::abs(winding(p)) >= 0.5; };
-  const double radius = 0.5 * cell;
-  ResolvedDistance r;
-  for (const Vec3& s : sampleSurface(input, 20000, 12345)) {
-    ++r.samples;
-    const Triangle& t = input.triangles[inputTree.closest(s).triangle];
-    const Vec3 normal = (input.points[t[1]] - input.points[t[0]]).cross(input.points[t[2]] - input.points[t[0]]);
-    if (normal.isZero()) {
-      ++r.unresolved;
-      continue;
-    }
-    const Vec3 n = normal.normalized();
-    const bool plusInside = inside(s + 1e-4 * cell * n);
-    const Vec3 inward = plusInside ? n : Vec3(-n);
-    const Vec3 ballIn = s + radius * inward, ballOut = s - radius * inward;
-    const double clear = 0.81 * radius * radius;  // within a tenth of the radius of touching
-    if (plusInside == inside(s - 1e-4 * cell * n) || !inside(ballIn) || inside(ballOut) ||
-        inputTree.closest(ballIn).distanceSquared < clear || inputTree.closest(ballOut).distanceSquared < clear) {
-      ++r.unresolved;
-      continue;
-    }
-    r.maxInputToOutput = std::max(r.maxInputToOutput, std::sqrt(outputTree.closest(s).distanceSquared));
-  }
-  return r;
+// A fin far thinner than a cell, stuck into a ball (the two overlap, as tiled caps do): the grid
+// cannot hold the fin, and the measure leaves it out but not the ball.
+TEST(Remesh, ResolvedDistanceLeavesOutWhatNoGridHolds) {
+  TriangleArrays input = test::icosphere(3, 1.0);
+  TriangleArrays fin = test::icosphere(2, 1.0);
+  // x 0.8 to 2.2, 0.004 thick, between the grid's node planes z = 0 and 0.1
+  for (Vec3& p : fin.points) p = Vec3(0.8 + 0.7 * (p.x() + 1), 0.4 * p.y(), 0.047 + 0.002 * p.z());
+  const std::int32_t base = std::int32_t(input.points.size());
+  input.points.insert(input.points.end(), fin.points.begin(), fin.points.end());
+  for (Triangle t : fin.triangles) input.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
+  RemeshOptions o;
+  o.resolution = 32;
+  ProgressSink sink;
+  const RemeshResult r = remeshSurface(buildSurfaceMesh(input), o, Progress(sink));
+  const double cell = r.metrics.number("grid.cell");
+  const TriangleArrays out = toArrays(r.mesh);
+  const SurfaceDistanceResult d = surfaceDistance(out, input, 50000, 3);
+  ASSERT_GT(d.maxBtoA, 4 * cell) << "the fin should be lost";
+  const ResolvedDistance resolved = inputToOutputWhereResolved(input, out, cell, 50000, 3);
+  EXPECT_LE(resolved.inputToOutput, cell) << resolved.inputToOutput / cell << " cells";
+  EXPECT_GT(resolved.inputToOutput, 0.1 * cell) << "the ball's samples count";
+  EXPECT_GT(resolved.unresolvedBeyondCell, 1000u) << "the fin's samples";
 }
 
 // The contour-tiled dendrite d001 at the default resolution. Its input is up to 7.9 cells from the
@@ -253,10 +237,11 @@ TEST(Remesh, DendriteD001StaysWithinACellWhereTheGridResolvesIt) {
   ASSERT_GT(cell, 0);
   const SurfaceDistanceResult d = surfaceDistance(out, input, 100000, 12345);
   EXPECT_LE(d.maxAtoB, cell) << "output to input: " << d.maxAtoB / cell << " cells";
-  const ResolvedDistance resolved = inputToOutputWhereResolved(input, out, cell);
-  EXPECT_LE(resolved.maxInputToOutput, cell) << resolved.maxInputToOutput / cell << " cells";
-  // 26% of the samples (every vertex is one, crowded in the tiled slivers) are left out.
-  EXPECT_LT(resolved.unresolved, resolved.samples / 3) << "the measure should leave out only the thin parts";
+  const ResolvedDistance resolved = inputToOutputWhereResolved(input, out, cell, 20000, 12345);
+  EXPECT_LE(resolved.inputToOutput, cell) << resolved.inputToOutput / cell << " cells";
+  EXPECT_GT(resolved.inputToOutput, 0.5 * cell) << "the measure should leave out only the thin parts";
+  EXPECT_GT(resolved.unresolvedBeyondCell, 100u) << "the flange's samples";
+  EXPECT_LE(r.metrics.number("hausdorff_input_to_output_resolved"), cell);
 }
 
 class RemeshSharedData : public ::testing::TestWithParam<std::tuple<const char*, std::int64_t>> {};

@@ -1,6 +1,7 @@
 #include <bimesh/core/Error.h>
 #include <bimesh/geometry/SurfaceDistance.h>
 #include <bimesh/geometry/TriangleBvh.h>
+#include <bimesh/geometry/WindingNumber.h>
 #include <bimesh/quality/Quality.h>
 #include <bimesh/remesh/MarchingCubes.h>
 #include <bimesh/remesh/Remesh.h>
@@ -11,6 +12,7 @@
 #include "util/UnionFind.h"
 
 #include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 #include <tbb/parallel_reduce.h>
 
 #include <algorithm>
@@ -171,6 +173,61 @@ TriangleArrays dropSmallParts(const TriangleArrays& a, double cell, bool keepLar
 
 }  // namespace
 
+ResolvedDistance inputToOutputWhereResolved(const TriangleArrays& input, const TriangleArrays& output, double cell,
+                                            std::size_t samples, std::uint64_t seed) {
+  ResolvedDistance r;
+  if (input.triangles.empty() || output.triangles.empty()) return r;
+  const TriangleBvh inputTree(input.points, input.triangles), outputTree(output.points, output.triangles);
+  const FastWindingNumber winding(input.points, input.triangles);
+  const std::vector<Vec3> S = sampleSurface(input, samples, seed);
+  std::vector<double> distance(S.size());
+  tbb::parallel_for(std::size_t(0), S.size(),
+                    [&](std::size_t i) { distance[i] = std::sqrt(outputTree.closest(S[i]).distanceSquared); });
+  std::vector<std::uint32_t> order(S.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = std::uint32_t(i);
+  std::sort(order.begin(), order.end(),
+            [&](std::uint32_t a, std::uint32_t b) { return distance[a] != distance[b] ? distance[a] > distance[b] : a < b; });
+  const double radius = 0.5 * cell, off = 1e-4 * cell;
+  const double clear = 0.81 * radius * radius;  // the ball may miss touching by a tenth of its radius
+  // Farthest first, in batches (the winding numbers just off the surface are the cost): the
+  // first resolved sample gives the distance; the unresolved ones beyond a cell are counted.
+  constexpr std::size_t kBatch = 2048;
+  bool found = false;
+  for (std::size_t start = 0; start < order.size() && !(found && distance[order[start]] <= cell); start += kBatch) {
+    const std::size_t n = std::min(kBatch, order.size() - start);
+    // Per sample: four winding queries, just off the surface on both sides and the two ball centres.
+    std::vector<Vec3> normals(n), queries(4 * n);
+    tbb::parallel_for(std::size_t(0), n, [&](std::size_t k) {
+      const Vec3& p = S[order[start + k]];
+      const Triangle& t = input.triangles[inputTree.closest(p).triangle];
+      const Vec3 cross = (input.points[t[1]] - input.points[t[0]]).cross(input.points[t[2]] - input.points[t[0]]);
+      normals[k] = cross.isZero() ? Vec3::Zero() : Vec3(cross.normalized());
+      for (int j = 0; j < 4; ++j) queries[4 * k + j] = p + (j == 0 ? off : j == 1 ? -off : j == 2 ? radius : -radius) * normals[k];
+    });
+    std::vector<double> w;
+    winding.evaluate(queries, w);
+    auto inside = [&](std::size_t q) { return std::abs(w[q]) >= 0.5; };
+    std::vector<char> resolved(n, 0);
+    tbb::parallel_for(std::size_t(0), n, [&](std::size_t k) {
+      const bool plus = inside(4 * k), minus = inside(4 * k + 1);
+      if (normals[k].isZero() || plus == minus) return;
+      const std::size_t in = plus ? 4 * k + 2 : 4 * k + 3, out = plus ? 4 * k + 3 : 4 * k + 2;  // the ball centres
+      resolved[k] = inside(in) && !inside(out) && inputTree.closest(queries[in], clear).triangle < 0 &&
+                    inputTree.closest(queries[out], clear).triangle < 0;
+    });
+    for (std::size_t k = 0; k < n; ++k) {
+      const double d = distance[order[start + k]];
+      if (!resolved[k]) {
+        r.unresolvedBeyondCell += d > cell;
+      } else if (!found) {
+        found = true;
+        r.inputToOutput = d;
+      }
+    }
+  }
+  return r;
+}
+
 int automaticResolution(const SurfaceMesh& input, double* thinnest) {
   const TriangleArrays surface = toArrays(input, false);
   const double longest = input.bounds().size().maxCoeff();
@@ -318,9 +375,15 @@ RemeshResult remeshSurface(const SurfaceMesh& input, const RemeshOptions& o, con
     metrics.set("hausdorff_output_to_input", d.maxAtoB);
     metrics.set("hausdorff_input_to_output", d.maxBtoA);
     metrics.set("mean_distance", d.mean);
-    if (d.maxBtoA > h)
+    if (d.maxBtoA > h) {
+      // Sheets and gaps thinner than a cell are beyond any grid of that cell: the distance where
+      // the input is a cell thick on both sides tells them from losses of the remeshing.
+      const ResolvedDistance resolved = inputToOutputWhereResolved(surface, out, h, 50000, 1);
+      metrics.set("hausdorff_input_to_output_resolved", resolved.inputToOutput);
       result.log.push_back("parts of the input thinner than a grid cell were lost: the input is up to " +
-                           std::to_string(d.maxBtoA / h) + " cells from the result; raise the resolution to keep them");
+                           std::to_string(d.maxBtoA / h) + " cells from the result, " + std::to_string(resolved.inputToOutput / h) +
+                           " where it is a cell thick inside and out; raise the resolution to keep them");
+    }
     const SurfaceQuality in = analyzeSurface(surface.points, surface.triangles);
     if (in.closed && std::abs(in.volume) > 0) metrics.set("volume_ratio", q.volume / std::abs(in.volume));
     if (in.genus && q.genus && (*in.genus != *q.genus || in.components != q.components))

@@ -9,6 +9,8 @@
 #include <bimesh/mesh/SurfaceMesh.h>
 #include <bimesh/stage/Metrics.h>
 
+#include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -38,6 +40,19 @@ struct RemeshResult {
 // sheets (rays along the triangle normals), 128 to 512 cells. `thinnest` gets that distance
 // when it is within reach of the 128-cell grid (infinity otherwise).
 int automaticResolution(const SurfaceMesh& input, double* thinnest = nullptr);
+
+// The input's farthest distance from the result where a grid of `cell` can hold the input:
+// over samples of the input (`samples` spread by area, then every vertex) that have a ball one
+// cell across on each side, inside and outside the winding number's solid, each touching the
+// sample and clear of the input. Sheets and gaps thinner than a cell, and flaps with the same
+// side both ways (inside the solid, or doubled), are left out: `unresolvedBeyondCell` counts
+// those farther than a cell from the result.
+struct ResolvedDistance {
+  double inputToOutput = 0;
+  std::size_t unresolvedBeyondCell = 0;
+};
+ResolvedDistance inputToOutputWhereResolved(const TriangleArrays& input, const TriangleArrays& output, double cell,
+                                            std::size_t samples, std::uint64_t seed = 0);
 
 // Throws InputError for an empty input and StageFailure when no surface results (everything
 // thinner than a cell, for instance).
