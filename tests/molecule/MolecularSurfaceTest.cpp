@@ -302,11 +302,15 @@ TEST(MolecularSurface, EveryMoleculeOfSharedDataGivesClosedSurfaces) {
 // The accessible surface of a protein has crevices finer than the grid, where its two sides lie
 // a fraction of an edge apart: following the creases there must not push one side through the
 // other. Vertices that nearly coincide there (and where crease arcs nearly meet) are merged, so
-// no needle is left.
+// no needle is left; on 2JHO, fans folded against their sphere in a crevice left 5.6° and 143°.
 TEST(MolecularSurface, AccessibleSurfacesOfProteinsDoNotCutThemselves) {
   const auto data = test::sharedData();
   if (data.empty()) GTEST_SKIP() << "shared/data is not present";
-  for (const char* name : {"1crn.pdb", "1ubq.pdb"}) {
+  struct Case {
+    const char* name;
+    double minAngle, maxAngle;
+  };
+  for (const auto& [name, minAngle, maxAngle] : {Case{"1crn.pdb", 5, 160}, Case{"1ubq.pdb", 5, 160}, Case{"2jho.pdb", 10, 140}}) {
     SCOPED_TRACE(name);
     auto molecule = readFile(data / "molecule" / name).data.get<Molecule>();
     ASSERT_TRUE(molecule);
@@ -325,8 +329,8 @@ TEST(MolecularSurface, AccessibleSurfacesOfProteinsDoNotCutThemselves) {
     }
     EXPECT_EQ(apart, 0u);
     EXPECT_EQ(pairs.size(), 0u) << "folds at a shared corner";
-    EXPECT_GT(q.minAngle, 5.0);
-    EXPECT_LT(q.maxAngle, 160.0);
+    EXPECT_GT(q.minAngle, minAngle);
+    EXPECT_LT(q.maxAngle, maxAngle);
   }
 }
 
