@@ -51,26 +51,109 @@ void dihedralCosines(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d,
   }
 }
 
+// Plain 3-vector arithmetic for the sweeps' kernels, which run for every tet of every star tried:
+// Eigen's two-lane packets for 3-vectors cost more shuffles than they save there. A lane is one
+// double, or two (two tets at once in one SSE2 register, GCC/Clang vector extensions), each
+// computed exactly as one alone would be.
+using Double2 = double __attribute__((vector_size(16)));
+using Mask2 = std::int64_t __attribute__((vector_size(16)));
+
+template <class T>
+struct V3 {
+  T x, y, z;
+};
+using D3 = V3<double>;
+inline D3 sub(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+template <class T>
+V3<T> operator-(const V3<T>& a, const V3<T>& b) {
+  return {a.x - b.x, a.y - b.y, a.z - b.z};
+}
+template <class T>
+V3<T> cross(const V3<T>& u, const V3<T>& v) {
+  return {u.y * v.z - u.z * v.y, u.z * v.x - u.x * v.z, u.x * v.y - u.y * v.x};
+}
+template <class T>
+T dot(const V3<T>& u, const V3<T>& v) {
+  return u.x * v.x + u.y * v.y + u.z * v.z;
+}
+// std::max and std::min, lane by lane.
+template <class T>
+T larger(T a, T b) {
+  return a < b ? b : a;
+}
+template <class T>
+T smaller(T a, T b) {
+  return b < a ? b : a;
+}
+inline double magnitude(double d) { return std::abs(d); }
+inline Double2 magnitude(Double2 d) { return Double2(Mask2(d) & ~Mask2{INT64_MIN, INT64_MIN}); }
+
+inline D3 lanes(const Vec3& p) { return {p[0], p[1], p[2]}; }
+inline V3<Double2> lanes(const Vec3& p, const Vec3& q) {
+  return {Double2{p[0], q[0]}, Double2{p[1], q[1]}, Double2{p[2], q[2]}};
+}
+
+// One face (a, b, c) of the star of x0 in Chen's ODT formula: its doubled area vector pointing
+// into the tet (towards x0) times the squared distances of its corners from x0, and its height
+// term (minus six times the tet's volume).
+template <class T>
+void chenTerms(const V3<T>& a, const V3<T>& b, const V3<T>& c, const V3<T>& x0, V3<T>& term, T& height) {
+  V3<T> area = cross(b - a, c - a);
+  height = dot(area, x0 - a);
+  const auto flip = height < 0;
+  area = {flip ? -area.x : area.x, flip ? -area.y : area.y, flip ? -area.z : area.z};
+  const V3<T> da = a - x0, db = b - x0, dc = c - x0;
+  const T squares = (dot(da, da) + dot(db, db)) + dot(dc, dc);
+  term = {area.x * squares, area.y * squares, area.z * squares};
+}
+
 // The sweeps compare dihedral cosines only with each other, so they keep them as c·|c|, which
-// orders the same as c and needs no square root: for a tet (x, a, b, c) of a star, its extreme
-// keys, or false when it is not clearly positive. Only the three faces at x need cross products
-// (the fourth face's area vector is minus their sum).
-bool starTetKeys(const Vec3& x, const Vec3& a, const Vec3& b, const Vec3& c, CosRange& r) {
-  const Vec3 A = a - x, B = b - x, C = c - x;
-  const Vec3 n[4] = {-(C.cross(B) + A.cross(C) + B.cross(A)), C.cross(B), A.cross(C), B.cross(A)};
-  const double volume6 = -A.dot(n[1]);
-  const double len = std::max({A.squaredNorm(), B.squaredNorm(), C.squaredNorm()});
-  // The volume above 1e-12 of the longest edge's cube.
-  if (!(volume6 > 0) || !(volume6 * volume6 > 36e-24 * len * len * len)) return false;
-  double inverse[4];
-  for (int i = 0; i < 4; ++i) inverse[i] = 1.0 / n[i].squaredNorm();
+// orders the same as c and needs no square root: for tets (x, a, b, c) of a star given relative
+// to x, their extreme keys, and whether each is clearly positive. Only the three faces at x need
+// cross products (the fourth face's area vector is minus their sum).
+template <class T>
+auto tetKeys(const V3<T>& A, const V3<T>& B, const V3<T>& C, T& maxKey, T& minKey) {
+  V3<T> n[4];
+  n[1] = cross(C, B);
+  n[2] = cross(A, C);
+  n[3] = cross(B, A);
+  n[0] = {-((n[1].x + n[2].x) + n[3].x), -((n[1].y + n[2].y) + n[3].y), -((n[1].z + n[2].z) + n[3].z)};
+  const T volume6 = -dot(A, n[1]);
+  const T len = larger(larger(dot(A, A), dot(B, B)), dot(C, C));
+  T inverse[4];
+  for (int i = 0; i < 4; ++i) inverse[i] = 1.0 / dot(n[i], n[i]);
   static constexpr int kPairs[6][2] = {{2, 3}, {1, 3}, {1, 2}, {0, 3}, {0, 2}, {0, 1}};
+  maxKey = T{} - 1.0;
+  minKey = T{} + 1.0;
   for (const auto& p : kPairs) {
-    const double d = -n[p[0]].dot(n[p[1]]);
-    const double key = d * std::abs(d) * inverse[p[0]] * inverse[p[1]];
-    r.maxCos = std::max(r.maxCos, key);
-    r.minCos = std::min(r.minCos, key);
+    const T d = -dot(n[p[0]], n[p[1]]);
+    const T key = d * magnitude(d) * inverse[p[0]] * inverse[p[1]];
+    maxKey = larger(maxKey, key);
+    minKey = smaller(minKey, key);
   }
+  // The volume above 1e-12 of the longest edge's cube.
+  return (volume6 > 0) & (volume6 * volume6 > 36e-24 * len * len * len);
+}
+
+bool starTetKeys(const Vec3& x, const Vec3& a, const Vec3& b, const Vec3& c, CosRange& r) {
+  CosRange k;
+  if (!tetKeys(sub(a, x), sub(b, x), sub(c, x), k.maxCos, k.minCos)) return false;
+  r.maxCos = std::max(r.maxCos, k.maxCos);
+  r.minCos = std::min(r.minCos, k.minCos);
+  return true;
+}
+
+// The same for two tets at once; false if either is not clearly positive.
+bool starTetKeys(const Vec3& x, const Vec3* t0[3], const Vec3* t1[3], CosRange& r0, CosRange& r1) {
+  V3<Double2> rel[3];
+  for (int k = 0; k < 3; ++k)
+    rel[k] = {Double2{(*t0[k])[0], (*t1[k])[0]} - x[0], Double2{(*t0[k])[1], (*t1[k])[1]} - x[1],
+              Double2{(*t0[k])[2], (*t1[k])[2]} - x[2]};
+  Double2 maxKey, minKey;
+  const Mask2 valid = tetKeys(rel[0], rel[1], rel[2], maxKey, minKey);
+  if (!(valid[0] && valid[1])) return false;
+  r0 = {std::max(r0.maxCos, maxKey[0]), std::min(r0.minCos, minKey[0])};
+  r1 = {std::max(r1.maxCos, maxKey[1]), std::min(r1.minCos, minKey[1])};
   return true;
 }
 
@@ -359,6 +442,14 @@ struct StarQuality {
   bool valid = true;
   double maxCos = -1, minCos = 1;
   std::size_t maxAt = 0, minAt = 0;
+  // Without branches: which tet is the worst is unpredictable, and mispredictions cost more.
+  void add(std::size_t i, const CosRange& r) {
+    const bool larger = r.maxCos > maxCos, smaller = r.minCos < minCos;
+    maxAt = larger ? i : maxAt;
+    maxCos = larger ? r.maxCos : maxCos;
+    minAt = smaller ? i : minAt;
+    minCos = smaller ? r.minCos : minCos;
+  }
 };
 
 // The star's quality with the vertex at x; with `perTet`, each tet's keys as well. With a
@@ -368,23 +459,42 @@ struct StarQuality {
 StarQuality starQuality(const WorkMesh& w, const Star& s, const Vec3& x, CosRange* perTet = nullptr,
                         const StarQuality* limit = nullptr) {
   StarQuality q;
-  auto passes = [&](std::size_t i) {
-    const auto& f = s.faces[i];
-    CosRange r;
-    if (!starTetKeys(x, w.points[f[0]], w.points[f[1]], w.points[f[2]], r) ||
-        (limit && (r.maxCos > limit->maxCos || r.minCos < limit->minCos)))
-      return false;
-    if (r.maxCos > q.maxCos) q.maxCos = r.maxCos, q.maxAt = i;
-    if (r.minCos < q.minCos) q.minCos = r.minCos, q.minAt = i;
+  auto accepts = [&](std::size_t i, const CosRange& r) {
+    if (limit && (r.maxCos > limit->maxCos || r.minCos < limit->minCos)) return false;
+    q.add(i, r);
     if (perTet) perTet[i] = r;
     return true;
   };
+  auto passes = [&](std::size_t i) {
+    const auto& f = s.faces[i];
+    CosRange r;
+    return starTetKeys(x, w.points[f[0]], w.points[f[1]], w.points[f[2]], r) && accepts(i, r);
+  };
+  auto bothPass = [&](std::size_t i, std::size_t j) {
+    const auto &f = s.faces[i], &g = s.faces[j];
+    const Vec3* t0[3] = {&w.points[f[0]], &w.points[f[1]], &w.points[f[2]]};
+    const Vec3* t1[3] = {&w.points[g[0]], &w.points[g[1]], &w.points[g[2]]};
+    CosRange r0, r1;
+    return starTetKeys(x, t0, t1, r0, r1) && accepts(i, r0) && accepts(j, r1);
+  };
   const StarQuality refused{false, -1.0, 1.0};  // as a limit, this lets no move pass
   const std::size_t first = limit ? limit->maxAt : 0, second = limit ? limit->minAt : 0;
-  if (s.size > first && !passes(first)) return refused;
-  if (second != first && s.size > second && !passes(second)) return refused;
+  // The tets in order (the limit's first), two at a time.
+  std::size_t pending = s.size;
+  auto visit = [&](std::size_t i) {
+    if (pending == s.size) {
+      pending = i;
+      return true;
+    }
+    const std::size_t j = pending;
+    pending = s.size;
+    return bothPass(j, i);
+  };
+  if (s.size > first && !visit(first)) return refused;
+  if (second != first && s.size > second && !visit(second)) return refused;
   for (std::size_t i = 0; i < s.size; ++i)
-    if (i != first && i != second && !passes(i)) return refused;
+    if (i != first && i != second && !visit(i)) return refused;
+  if (pending != s.size && !passes(pending)) return refused;
   return q;
 }
 
@@ -437,17 +547,25 @@ public:
       const Vec3 p2 = closestOnSegment(x, b_.original[v], b_.original[c]);
       return (p1 - x).squaredNorm() < (p2 - x).squaredNorm() ? p1 : p2;
     }
-    const Vec3 onFan = closestOnFan(v, x);
-    if (const Boundary::Patch& p = b_.patches[v]; p.valid) {
-      const Vec3 d = x - p.origin;
-      const double u = d.dot(p.u), w = d.dot(p.w);
-      const double z = p.c[0] * u * u + p.c[1] * u * w + p.c[2] * w * w + p.c[3] * u + p.c[4] * w;
-      const Vec3 onPatch = p.origin + u * p.u + w * p.w + z * p.n;
-      // Where the patch strays from the faces (a bumpy boundary), stay near the faces.
-      const double off = (onPatch - onFan).norm();
-      return off <= maxDeviation_ ? onPatch : Vec3(onFan + (onPatch - onFan) * (maxDeviation_ / off));
+    const Boundary::Patch& p = b_.patches[v];
+    if (!p.valid) return closestOnFan(v, x);
+    const Vec3 d = x - p.origin;
+    const double u = d.dot(p.u), w = d.dot(p.w);
+    const double z = p.c[0] * u * u + p.c[1] * u * w + p.c[2] * w * w + p.c[3] * u + p.c[4] * w;
+    const Vec3 onPatch = p.origin + u * p.u + w * p.w + z * p.n;
+    // Where the patch strays from the faces (a bumpy boundary), stay near the faces. The nearest
+    // point of the faces is needed only when a point of them near x does not already show that
+    // the patch point is close enough.
+    const double toPatch = (onPatch - x).norm();
+    if (toPatch + (x - b_.original[v]).norm() <= maxDeviation_) return onPatch;
+    for (std::int32_t f : b_.fan[v]) {
+      const TetFace& t = b_.faces[f];
+      const Vec3 q = closestPointOnTriangle(x, b_.original[t[0]], b_.original[t[1]], b_.original[t[2]]);
+      if (toPatch + (x - q).norm() <= maxDeviation_) return onPatch;
     }
-    return onFan;
+    const Vec3 onFan = closestOnFan(v, x);
+    const double off = (onPatch - onFan).norm();
+    return off <= maxDeviation_ ? onPatch : Vec3(onFan + (onPatch - onFan) * (maxDeviation_ / off));
   }
 
   Vec3 closestOnFan(std::int32_t v, const Vec3& x) const {
@@ -484,16 +602,39 @@ public:
 
   // A boundary move keeps the fan's smallest angle above the floor (or at least not lower), and
   // the fan near where the vertex was: sliding off a ridge that is not a crease would cut it off.
-  bool fanAcceptable(std::int32_t v, const Vec3& x, double largestCosBefore) const {
-    return fanAnglesAcceptable(v, x, largestCosBefore) && fanStaysNear(v, x);
+  bool fanAcceptable(std::int32_t v, const Vec3& x, const Vec3& x0) const {
+    return fanAnglesAcceptable(v, x, x0) && fanStaysNear(v, x);
   }
-  bool fanAnglesAcceptable(std::int32_t v, const Vec3& x, double largestCosBefore) const {
+  // With v moved from x0 to x. The fan before matters only when an angle falls below the floor,
+  // which the sweeps' boundary rarely has: that test needs no square roots.
+  bool fanAnglesAcceptable(std::int32_t v, const Vec3& x, const Vec3& x0) const {
     static const double floorCos = std::cos(kBoundaryAngleFloor / kDeg);
-    return fanLargestCos(v, x) <= std::max(largestCosBefore, floorCos);
+    if (!fanHasAngleBelowFloor(v, x)) return true;
+    return fanLargestCos(v, x) <= std::max(fanLargestCos(v, x0), floorCos);
+  }
+  bool fanHasAngleBelowFloor(std::int32_t v, const Vec3& x) const {
+    static const double floorCos = std::cos(kBoundaryAngleFloor / kDeg);
+    static const double floorCos2 = floorCos * floorCos;
+    for (std::int32_t f : b_.fan[v]) {
+      const TetFace& t = b_.faces[f];
+      const Vec3* p[3];
+      for (int k = 0; k < 3; ++k) p[k] = t[k] == v ? &x : &w_.points[t[k]];
+      // The edges leaving each corner: e[k] from corner k to the next; the angle at corner k is
+      // between e[k] and -e[k+2].
+      const D3 e[3] = {sub(*p[1], *p[0]), sub(*p[2], *p[1]), sub(*p[0], *p[2])};
+      const double len2[3] = {dot(e[0], e[0]), dot(e[1], e[1]), dot(e[2], e[2])};
+      for (int k = 0; k < 3; ++k) {
+        const double d = -dot(e[k], e[(k + 2) % 3]), norms = len2[k] * len2[(k + 2) % 3];
+        if (!(norms > 0) || (d > 0 && d * d > floorCos2 * norms)) return true;
+      }
+    }
+    return false;
   }
   bool fanStaysNear(std::int32_t v, const Vec3& x) const {
     const Vec3& was = b_.original[v];
     const double limit = maxDeviation_ * maxDeviation_;
+    // x is a corner of every fan triangle.
+    if ((x - was).squaredNorm() <= limit) return true;
     for (std::int32_t f : b_.fan[v]) {
       const TetFace& t = b_.faces[f];
       Vec3 p[3];
@@ -510,33 +651,62 @@ public:
       case VertexKind::Corner: return false;
       case VertexKind::Inner: {
         if (!o_.moveInner) return false;
-        Vec3 num = Vec3::Zero();
-        double vol = 0;
-        for (const auto& f : s) {
-          const Vec3 &a = w_.points[f[0]], &b = w_.points[f[1]], &c = w_.points[f[2]];
-          // Area vector of the opposite face pointing into the tet (towards x0); the tet's volume
-          // is a third of its height over it.
-          Vec3 area = 0.5 * (b - a).cross(c - a);
-          const double height = area.dot(x0 - a);
-          if (height < 0) area = -area;
-          num += area * ((a - x0).squaredNorm() + (b - x0).squaredNorm() + (c - x0).squaredNorm()) / 3.0;
-          vol -= height / 3.0;
+        // Chen's formula with each face's doubled area vector pointing into its tet (towards x0)
+        // and six times the volumes: the factors cancel in the quotient.
+        D3 num{0, 0, 0};
+        double volumes6 = 0;
+        // Two faces at a time; the sums still add one face after the other.
+        std::size_t i = 0;
+        for (; i + 1 < s.size; i += 2) {
+          const auto &f = s.faces[i], &g = s.faces[i + 1];
+          V3<Double2> term;
+          Double2 height;
+          chenTerms(lanes(w_.points[f[0]], w_.points[g[0]]), lanes(w_.points[f[1]], w_.points[g[1]]),
+                    lanes(w_.points[f[2]], w_.points[g[2]]), lanes(x0, x0), term, height);
+          for (int k = 0; k < 2; ++k) {
+            num = {num.x + term.x[k], num.y + term.y[k], num.z + term.z[k]};
+            volumes6 -= height[k];
+          }
         }
-        if (!(vol > 0)) return false;
-        out = x0 - num / (2.0 * vol);
+        if (i < s.size) {
+          const auto& f = s.faces[i];
+          D3 term;
+          double height;
+          chenTerms(lanes(w_.points[f[0]]), lanes(w_.points[f[1]]), lanes(w_.points[f[2]]), lanes(x0), term, height);
+          num = {num.x + term.x, num.y + term.y, num.z + term.z};
+          volumes6 -= height;
+        }
+        if (!(volumes6 > 0)) return false;
+        out = x0 - Vec3(num.x, num.y, num.z) / (2.0 * volumes6);
         return true;
       }
       case VertexKind::Surface:
       case VertexKind::Crease: {
         if (!o_.moveBoundary) return false;
-        Vec3 areaSum = Vec3::Zero();
+        // The star's area vectors summed, and the terms of the energy on a plane (see below), in
+        // one pass.
+        D3 areaSum{0, 0, 0};
+        double volumes6 = 0;
+        double mixed[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
+        D3 linear{0, 0, 0};
         for (const auto& f : s) {
           const Vec3 &a = w_.points[f[0]], &b = w_.points[f[1]], &c = w_.points[f[2]];
-          Vec3 area = 0.5 * (b - a).cross(c - a);
-          if (area.dot(x0 - a) < 0) area = -area;
-          areaSum += area;
+          D3 area = cross(sub(b, a), sub(c, a));  // doubled: only its direction counts
+          if (dot(area, sub(x0, a)) < 0) area = {-area.x, -area.y, -area.z};
+          areaSum = {areaSum.x + area.x, areaSum.y + area.y, areaSum.z + area.z};
+          const D3 v0 = sub(a, x0), v1 = sub(b, x0), v2 = sub(c, x0);
+          const D3 m = cross(v1 - v0, v2 - v0);
+          const double D = dot(cross(v0, v1), v2);
+          const D3 V{(v0.x + v1.x) + v2.x, (v0.y + v1.y) + v2.y, (v0.z + v1.z) + v2.z};
+          const double c2 = 0.2 * ((dot(v0, v0) + dot(v1, v1)) + dot(v2, v2)) - 0.05 * dot(V, V);
+          volumes6 += D;
+          const double mv[3] = {m.x, m.y, m.z}, Vv[3] = {V.x, V.y, V.z};
+          for (int i = 0; i < 3; ++i)
+            for (int j = 0; j < 3; ++j) mixed[i][j] += mv[i] * Vv[j];
+          const double d1 = 0.1 * D;
+          linear = {linear.x - (d1 * V.x + c2 * m.x), linear.y - (d1 * V.y + c2 * m.y), linear.z - (d1 * V.z + c2 * m.z)};
         }
-        if (areaSum.norm() == 0) return false;
+        if (Vec3(areaSum.x, areaSum.y, areaSum.z).norm() == 0) return false;
         if (b_.kind[v] == VertexKind::Crease) {
           // Along the crease: the energy's parabola through three points a tenth of the
           // shortest edge apart.
@@ -560,27 +730,15 @@ public:
         // m its face's doubled area vector) and the ODT integrand 0.15|X|² - 0.1 X·V + c
         // (V = Σv_k, c = 0.2 Σ|v_k|² - 0.05|V|²): their products summed give the quadratic's
         // terms in one pass (the cubic ones cancel on the plane).
-        const Vec3 n = areaSum.normalized();
+        const Vec3 n = Vec3(areaSum.x, areaSum.y, areaSum.z).normalized();
         const Vec3 su = n.unitOrthogonal(), sv = n.cross(su);
-        double volumes6 = 0;
-        Eigen::Matrix3d mixed = Eigen::Matrix3d::Zero();
-        Vec3 linear = Vec3::Zero();
-        for (const auto& f : s) {
-          const Vec3 v0 = w_.points[f[0]] - x0, v1 = w_.points[f[1]] - x0, v2 = w_.points[f[2]] - x0;
-          const Vec3 m = (v1 - v0).cross(v2 - v0);
-          const double D = v0.cross(v1).dot(v2);
-          const Vec3 V = v0 + v1 + v2;
-          const double c = 0.2 * (v0.squaredNorm() + v1.squaredNorm() + v2.squaredNorm()) - 0.05 * V.squaredNorm();
-          volumes6 += D;
-          mixed += m * V.transpose();
-          linear -= 0.1 * D * V + c * m;
-        }
-        const Eigen::Matrix3d M = 0.15 * volumes6 * Eigen::Matrix3d::Identity() + 0.05 * (mixed + mixed.transpose());
+        const Eigen::Matrix3d mixedSum = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(&mixed[0][0]);
+        const Eigen::Matrix3d M = 0.15 * volumes6 * Eigen::Matrix3d::Identity() + 0.05 * (mixedSum + mixedSum.transpose());
         Eigen::Matrix<double, 3, 2> P;
         P << su, sv;
         const Eigen::Matrix2d H = 2.0 * P.transpose() * M * P;  // the energy's Hessian on the plane (times 6)
         if (!(H.determinant() > 0 && H(0, 0) > 0)) return false;
-        const Eigen::Vector2d uv = H.ldlt().solve(-(P.transpose() * linear));
+        const Eigen::Vector2d uv = H.ldlt().solve(-(P.transpose() * Vec3(linear.x, linear.y, linear.z)));
         out = projectBack(v, x0 + uv.x() * su + uv.y() * sv);
         return true;
       }
@@ -601,11 +759,7 @@ public:
   bool relax(std::int32_t v, SweepStars& stars) {
     const Star s = stars.star(v);
     StarQuality before;
-    for (std::size_t i = 0; i < s.size; ++i) {
-      const CosRange& r = stars.quality[stars.tetOf[stars.offsets[v] + i]];
-      if (r.maxCos > before.maxCos) before.maxCos = r.maxCos, before.maxAt = i;
-      if (r.minCos < before.minCos) before.minCos = r.minCos, before.minAt = i;
-    }
+    for (std::size_t i = 0; i < s.size; ++i) before.add(i, stars.quality[stars.tetOf[stars.offsets[v] + i]]);
     thread_local std::vector<CosRange> perTet;
     perTet.resize(s.size);
     if (!relax(v, s, before, perTet.data())) return false;
@@ -623,14 +777,12 @@ private:
     limit.maxCos += 1e-12;
     limit.minCos -= 1e-12;
     const bool onBoundary = b_.kind[v] != VertexKind::Inner;
-    const double fanBefore = onBoundary ? fanLargestCos(v, x0) : 0.0;
     for (double step : {1.0, 0.5, 0.25}) {
       Vec3 y = x0 + step * (x - x0);
       if (step < 1.0 && onBoundary) y = projectBack(v, y);
-      // The cheap tests first.
-      if (onBoundary && !fanAnglesAcceptable(v, y, fanBefore)) continue;
+      // The test that refuses most moves first: it usually stops at the star's worst tet.
       if (!starQuality(w_, s, y, perTet, o_.keepWorstAngles ? &limit : nullptr).valid) continue;
-      if (onBoundary && !fanStaysNear(v, y)) continue;
+      if (onBoundary && !(fanAnglesAcceptable(v, y, x0) && fanStaysNear(v, y))) continue;
       w_.points[v] = y;
       return true;
     }
@@ -1248,11 +1400,10 @@ private:
     Vec3 best = x0;
     double bestScore = worstAt(x0);
     const double start = bestScore;
-    const double fanBefore = kind != VertexKind::Inner ? smoother_.fanLargestCos(v, x0) : 0.0;
     auto place = [&](Vec3& x) {
       if (kind == VertexKind::Inner) return true;
       x = smoother_.projectBack(v, x);
-      return smoother_.fanAcceptable(v, x, fanBefore);
+      return smoother_.fanAcceptable(v, x, x0);
     };
     compassSearch(best, bestScore, size, dirs, place, worstAt);
     if (!(bestScore > start + 1e-9)) return false;
