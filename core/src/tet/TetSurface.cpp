@@ -423,259 +423,300 @@ std::size_t unblockFans(Work& w, const Progress& progress) {
 // doubles.
 enum class FlipRule { Valence, Angles };
 
-std::size_t flipSurfaceEdges(TetMesh& mesh, const std::vector<char>& onStructure, const TriangleBvh& input,
-                             const SurfaceOptions& o, FlipRule rule, const Progress& progress) {
-  const std::size_t n = mesh.points.size();
-  const auto& P = mesh.points;
-  std::vector<std::vector<std::int32_t>> around(n);  // vertex -> tets
-  for (std::size_t t = 0; t < mesh.tets.size(); ++t)
-    for (auto v : mesh.tets[t]) around[v].push_back(std::int32_t(t));
-  std::vector<std::vector<std::int32_t>> facesOf(n);  // structure faces around each vertex
-  std::vector<char> fixed(n, 0);
-  for (std::size_t f = 0; f < mesh.faces.size(); ++f)
-    for (auto v : mesh.faces[f]) {
-      if (mesh.faceMarkers[f] == kMarkerStructureSurface)
-        facesOf[v].push_back(std::int32_t(f));
-      else
-        fixed[v] = 1;
+class SurfaceEdgeFlips {
+public:
+  SurfaceEdgeFlips(TetMesh& mesh, const std::vector<char>& onStructure, const TriangleBvh& input, const SurfaceOptions& o)
+      : mesh_(mesh), P_(mesh.points), onStructure_(onStructure), input_(input), o_(o), around_(mesh.points.size()),
+        facesOf_(mesh.points.size()), fixed_(mesh.points.size(), 0) {
+    for (std::size_t t = 0; t < mesh.tets.size(); ++t)
+      for (auto v : mesh.tets[t]) around_[v].push_back(std::int32_t(t));
+    for (std::size_t f = 0; f < mesh.faces.size(); ++f)
+      for (auto v : mesh.faces[f]) {
+        if (mesh.faceMarkers[f] == kMarkerStructureSurface)
+          facesOf_[v].push_back(std::int32_t(f));
+        else
+          fixed_[v] = 1;
+      }
+  }
+
+  std::size_t run(FlipRule rule, const Progress& progress) {
+    std::size_t flips = 0;
+    for (int pass = 0; pass < 4; ++pass) {
+      progress.throwIfCancelled();
+      const std::vector<std::uint64_t> edges = candidateEdges(rule);
+      std::size_t flipped = 0;
+      for (std::size_t i = 0; i < edges.size(); ++i) {
+        if ((i & 4095) == 0) progress.throwIfCancelled();  // a pass over a big surface takes seconds
+        flipped += flip(std::int32_t(edges[i] >> 32), std::int32_t(edges[i] & 0xffffffffu), rule);
+      }
+      flips += flipped;
+      if (flipped == 0) break;
     }
-  auto valence = [&](std::int32_t v) { return int(facesOf[v].size()); };
-  auto faceWith = [&](std::int32_t v, std::int32_t x, std::int32_t a) {
-    for (std::int32_t f : facesOf[v]) {
-      const TetFace& k = mesh.faces[f];
-      if (std::find(k.begin(), k.end(), x) != k.end() && std::find(k.begin(), k.end(), a) != k.end()) return f;
-    }
-    return std::int32_t(-1);
+    return flips;
+  }
+
+private:
+  static constexpr int kMaxShell = 16;
+  // The tets around an edge v-x; for each of their other vertices (the ring), the tets it is in.
+  struct Shell {
+    std::int32_t tets[kMaxShell], ring[kMaxShell][2], ringVertex[2 * kMaxShell], ringTets[2 * kMaxShell][2];
+    int size = 0, ringSize = 0, tetsOf[2 * kMaxShell] = {};
+    int ends[2] = {0, 0};  // the ring vertices a and b of the two surface faces v-x-a, x-v-b
   };
-  auto has = [](const Tet& t, std::int32_t x) { return t[0] == x || t[1] == x || t[2] == x || t[3] == x; };
-  auto hasEdge = [&](std::int32_t a, std::int32_t b) {
-    for (std::int32_t t : around[a])
-      if (has(mesh.tets[t], b)) return true;
-    return false;
-  };
-  auto dev = [](int d) { return (d - 6) * (d - 6); };
-  auto triangleScore = [&](const TetFace& f) {
-    const Vec3 ab = (P[f[1]] - P[f[0]]).normalized(), bc = (P[f[2]] - P[f[1]]).normalized(), ca = (P[f[0]] - P[f[2]]).normalized();
-    const double c[3] = {-ab.dot(ca), -ab.dot(bc), -bc.dot(ca)};
-    return kTriangleBounds.score(*std::max_element(c, c + 3), *std::min_element(c, c + 3));
-  };
-  const double cosBend = std::cos(30.0 / kDeg);
-  constexpr int kMaxShell = 16;
   struct Chain {
     std::int32_t region = 0;
     std::vector<std::int32_t> tets, polygon;  // polygon: a, ..., b
   };
-  std::size_t flips = 0;
-  for (int pass = 0; pass < 4; ++pass) {
-    progress.throwIfCancelled();
+
+  int valence(std::int32_t v) const { return int(facesOf_[v].size()); }
+  static bool has(const Tet& t, std::int32_t x) { return t[0] == x || t[1] == x || t[2] == x || t[3] == x; }
+  bool hasEdge(std::int32_t a, std::int32_t b) const {
+    for (std::int32_t t : around_[a])
+      if (has(mesh_.tets[t], b)) return true;
+    return false;
+  }
+  std::int32_t faceWith(std::int32_t v, std::int32_t x, std::int32_t a) const {
+    for (std::int32_t f : facesOf_[v]) {
+      const TetFace& k = mesh_.faces[f];
+      if (std::find(k.begin(), k.end(), x) != k.end() && std::find(k.begin(), k.end(), a) != k.end()) return f;
+    }
+    return -1;
+  }
+  double triangleScore(const TetFace& f) const {
+    const Vec3 ab = (P_[f[1]] - P_[f[0]]).normalized(), bc = (P_[f[2]] - P_[f[1]]).normalized(),
+               ca = (P_[f[0]] - P_[f[2]]).normalized();
+    const double c[3] = {-ab.dot(ca), -ab.dot(bc), -bc.dot(ca)};
+    return kTriangleBounds.score(*std::max_element(c, c + 3), *std::min_element(c, c + 3));
+  }
+
+  // The structure's surface edges, of the triangles outside the bounds for the angle rule.
+  std::vector<std::uint64_t> candidateEdges(FlipRule rule) const {
     std::vector<std::uint64_t> edges;
-    for (std::size_t f = 0; f < mesh.faces.size(); ++f) {
-      if (mesh.faceMarkers[f] != kMarkerStructureSurface) continue;
-      if (rule == FlipRule::Angles && triangleScore(mesh.faces[f]) >= 1.0) continue;
+    for (std::size_t f = 0; f < mesh_.faces.size(); ++f) {
+      if (mesh_.faceMarkers[f] != kMarkerStructureSurface) continue;
+      if (rule == FlipRule::Angles && triangleScore(mesh_.faces[f]) >= 1.0) continue;
       for (int k = 0; k < 3; ++k) {
-        std::uint32_t a = mesh.faces[f][k], b = mesh.faces[f][(k + 1) % 3];
+        std::uint32_t a = mesh_.faces[f][k], b = mesh_.faces[f][(k + 1) % 3];
         if (a > b) std::swap(a, b);
         edges.push_back((std::uint64_t(a) << 32) | b);
       }
     }
     std::sort(edges.begin(), edges.end());
     edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
-    std::size_t flipped = 0;
-    for (std::size_t i = 0; i < edges.size(); ++i) {
-      if ((i & 4095) == 0) progress.throwIfCancelled();  // a pass over a big surface takes seconds
-      const std::int32_t v = std::int32_t(edges[i] >> 32), x = std::int32_t(edges[i] & 0xffffffffu);
-      if (fixed[v] || fixed[x] || valence(v) < 5 || valence(x) < 5) continue;
-      if (rule == FlipRule::Valence && std::max(valence(v), valence(x)) < 10) continue;
-      // The tets around v-x; for each of their other vertices (the ring), the tets it is in.
-      std::int32_t shell[kMaxShell], ring[kMaxShell][2], ringVertex[2 * kMaxShell], ringTets[2 * kMaxShell][2];
-      int shellSize = 0, ringSize = 0, tetsOf[2 * kMaxShell] = {};
-      bool ok = true;
-      for (std::int32_t t : around[v]) {
-        if (!has(mesh.tets[t], x)) continue;
-        if (shellSize == kMaxShell) {
-          ok = false;
-          break;
-        }
-        int other = 0;
-        for (auto u : mesh.tets[t])
-          if (u != v && u != x) ring[shellSize][other++] = u;
-        for (int k = 0; k < 2 && ok; ++k) {
-          int r = 0;
-          while (r < ringSize && ringVertex[r] != ring[shellSize][k]) ++r;
-          if (r == ringSize) ringVertex[ringSize++] = ring[shellSize][k];
-          if (tetsOf[r] == 2)
-            ok = false;
-          else
-            ringTets[r][tetsOf[r]++] = shellSize;
-        }
-        shell[shellSize++] = t;
-      }
-      if (!ok || shellSize < 2) continue;
-      // The two surface faces v-x-a and v-x-b: on the domain's boundary or between regions.
-      int ends[2], endCount = 0;
-      for (int r = 0; r < ringSize && ok; ++r) {
-        const bool single = tetsOf[r] == 1;
-        const bool surface = single ? bool(onStructure[ringVertex[r]])
-                                    : mesh.region(shell[ringTets[r][0]]) != mesh.region(shell[ringTets[r][1]]);
-        if (single && !surface) ok = false;
-        if (surface) {
-          if (endCount == 2) ok = false;
-          else ends[endCount++] = r;
-        }
-      }
-      if (!ok || endCount != 2) continue;
-      const std::int32_t a = ringVertex[ends[0]], b = ringVertex[ends[1]];
-      if (rule == FlipRule::Valence
-              ? dev(valence(v) - 1) + dev(valence(x) - 1) + dev(valence(a) + 1) + dev(valence(b) + 1) >=
-                    dev(valence(v)) + dev(valence(x)) + dev(valence(a)) + dev(valence(b))
-              : std::min(triangleScore({v, b, a}), triangleScore({b, x, a})) <=
-                    std::min(triangleScore({v, x, a}), triangleScore({v, x, b})) + 1e-9)
-        continue;
-      const std::int32_t f1 = faceWith(v, x, a), f2 = faceWith(v, x, b);
-      if (f1 < 0 || f2 < 0 || fixed[a] || fixed[b] || hasEdge(a, b)) continue;
-      // The chains from a to b, one per side (region) of the surface; together the whole shell.
-      std::vector<Chain> chains;
-      std::size_t covered = 0;
-      for (int s = 0; s < tetsOf[ends[0]] && ok; ++s) {
-        Chain c;
-        int r = ends[0], t = ringTets[r][s];
-        c.region = mesh.region(shell[t]);
-        c.polygon.push_back(a);
-        while (ok) {
-          c.tets.push_back(shell[t]);
-          const std::int32_t next = ring[t][0] == ringVertex[r] ? ring[t][1] : ring[t][0];
-          r = 0;
-          while (ringVertex[r] != next) ++r;
-          c.polygon.push_back(next);
-          if (r == ends[1]) break;
-          if (r == ends[0] || tetsOf[r] != 2)
-            ok = false;
-          else
-            t = ringTets[r][0] == t ? ringTets[r][1] : ringTets[r][0];
-        }
-        covered += c.tets.size();
-        chains.push_back(std::move(c));
-      }
-      if (!ok || covered != std::size_t(shellSize)) continue;
-      // The surface nearly flat there, the new triangles facing as the old ones did, near the input.
-      auto outwardNormal = [&](std::int32_t t, std::int32_t opposite) {
-        const Tet& k = mesh.tets[t];
-        int i = 0;
-        while (k[i] != opposite) ++i;
-        return unitTriangleNormal(P[k[kTetFaceVertices[i][0]]], P[k[kTetFaceVertices[i][1]]], P[k[kTetFaceVertices[i][2]]]);
-      };
-      const Chain& first = chains[0];
-      const Vec3 n1 = outwardNormal(first.tets.front(), first.polygon[1]);
-      const Vec3 n2 = outwardNormal(first.tets.back(), first.polygon[first.polygon.size() - 2]);
-      if (n1.dot(n2) < cosBend) continue;
-      const Vec3 mean = (n1 + n2).normalized();
-      Vec3 m1 = unitTriangleNormal(P[v], P[a], P[b]), m2 = unitTriangleNormal(P[x], P[b], P[a]);
-      if (m1.dot(mean) < 0) {
-        m1 = -m1;
-        m2 = -m2;
-      }
-      if (m1.dot(mean) < cosBend || m2.dot(mean) < cosBend) continue;
-      const double offset2 = o.maxOffset * o.maxOffset;
-      if (input.closest(0.5 * (P[a] + P[b]), offset2).triangle < 0 ||
-          input.closest((P[v] + P[a] + P[b]) / 3.0, offset2).triangle < 0 ||
-          input.closest((P[x] + P[a] + P[b]) / 3.0, offset2).triangle < 0)
-        continue;
-      // Each chain's polygon triangulated for the best smallest dihedral of the new tets.
-      std::vector<std::vector<Tet>> replacement;
-      for (const Chain& c : chains) {
-        const int k = int(c.polygon.size()) - 1;
-        const Vec3 &pv = P[v], &px = P[x];
-        const bool positive = (px - pv).cross(P[c.polygon[0]] - pv).dot(P[c.polygon[1]] - pv) > 0;
-        auto tetsFor = [&](int i, int m, int j) {
-          const std::int32_t ri = c.polygon[i], rm = c.polygon[m], rj = c.polygon[j];
-          return positive ? std::array<Tet, 2>{Tet{v, ri, rm, rj}, Tet{x, rj, rm, ri}}
-                          : std::array<Tet, 2>{Tet{v, rj, rm, ri}, Tet{x, ri, rm, rj}};
-        };
-        auto quality = [&](int i, int m, int j) {
-          double worst = 180;
-          for (const Tet& t : tetsFor(i, m, j)) {
-            const Vec3 &p0 = P[t[0]], &p1 = P[t[1]], &p2 = P[t[2]], &p3 = P[t[3]];
-            if ((p1 - p0).cross(p2 - p0).dot(p3 - p0) <= 0) return -1.0;
-            const auto ang = dihedralAngles(p0, p1, p2, p3);
-            const double lo = *std::min_element(ang.begin(), ang.end()), hi = *std::max_element(ang.begin(), ang.end());
-            if (lo < o.minDihedral || hi > o.maxDihedral) return -1.0;
-            worst = std::min(worst, lo);
-          }
-          return worst;
-        };
-        // best[i][j]: the best worst angle over the triangulations of polygon i..j (-1: none).
-        std::vector<std::vector<double>> best(k + 1, std::vector<double>(k + 1, 180.0));
-        std::vector<std::vector<int>> apex(k + 1, std::vector<int>(k + 1, -1));
-        for (int len = 2; len <= k; ++len)
-          for (int i = 0; i + len <= k; ++i) {
-            const int j = i + len;
-            best[i][j] = -1;
-            if (len < k && hasEdge(c.polygon[i], c.polygon[j])) continue;
-            for (int m = i + 1; m < j; ++m) {
-              if (best[i][m] < 0 || best[m][j] < 0) continue;
-              const double q = std::min({best[i][m], best[m][j], quality(i, m, j)});
-              if (q > best[i][j]) {
-                best[i][j] = q;
-                apex[i][j] = m;
-              }
-            }
-          }
-        if (best[0][k] < 0) {
-          ok = false;
-          break;
-        }
-        std::vector<Tet> out;
-        std::vector<std::pair<int, int>> todo{{0, k}};
-        while (!todo.empty()) {
-          const auto [i, j] = todo.back();
-          todo.pop_back();
-          if (j - i < 2) continue;
-          const int m = apex[i][j];
-          for (const Tet& t : tetsFor(i, m, j)) out.push_back(t);
-          todo.push_back({i, m});
-          todo.push_back({m, j});
-        }
-        replacement.push_back(std::move(out));
-      }
-      if (!ok) continue;
-      // The old tets' slots first (a chain of k tets becomes 2(k - 1)), then new ones.
-      for (std::size_t ci = 0; ci < chains.size(); ++ci) {
-        const Chain& c = chains[ci];
-        for (std::int32_t t : c.tets)
-          for (auto u : mesh.tets[t]) {
-            auto& list = around[u];
-            list.erase(std::find(list.begin(), list.end(), t));
-          }
-        for (std::size_t k = 0; k < replacement[ci].size(); ++k) {
-          std::int32_t slot;
-          if (k < c.tets.size()) {
-            slot = c.tets[k];
-            mesh.tets[slot] = replacement[ci][k];
-            mesh.regions[slot] = c.region;
-          } else {
-            slot = std::int32_t(mesh.tets.size());
-            mesh.tets.push_back(replacement[ci][k]);
-            mesh.regions.push_back(c.region);
-          }
-          for (auto u : mesh.tets[slot]) around[u].push_back(slot);
-        }
-      }
-      // The surface: faces v-x-a and x-v-b (the quad v-b-x-a when v-x runs forward in the first)
-      // become v-b-a and b-x-a, in the same slots.
-      const TetFace& k1 = mesh.faces[f1];
-      const bool forward = (k1[0] == v && k1[1] == x) || (k1[1] == v && k1[2] == x) || (k1[2] == v && k1[0] == x);
-      mesh.faces[f1] = forward ? TetFace{v, b, a} : TetFace{v, a, b};
-      mesh.faces[f2] = forward ? TetFace{b, x, a} : TetFace{a, x, b};
-      facesOf[v].erase(std::find(facesOf[v].begin(), facesOf[v].end(), f2));
-      facesOf[x].erase(std::find(facesOf[x].begin(), facesOf[x].end(), f1));
-      facesOf[a].push_back(f2);
-      facesOf[b].push_back(f1);
-      ++flipped;
-    }
-    flips += flipped;
-    if (flipped == 0) break;
+    return edges;
   }
-  return flips;
+
+  // The shell of v-x with its two surface faces (on the domain's boundary or between regions).
+  bool gatherShell(std::int32_t v, std::int32_t x, Shell& s) const {
+    for (std::int32_t t : around_[v]) {
+      if (!has(mesh_.tets[t], x)) continue;
+      if (s.size == kMaxShell) return false;
+      int other = 0;
+      for (auto u : mesh_.tets[t])
+        if (u != v && u != x) s.ring[s.size][other++] = u;
+      for (int k = 0; k < 2; ++k) {
+        int r = 0;
+        while (r < s.ringSize && s.ringVertex[r] != s.ring[s.size][k]) ++r;
+        if (r == s.ringSize) s.ringVertex[s.ringSize++] = s.ring[s.size][k];
+        if (s.tetsOf[r] == 2) return false;
+        s.ringTets[r][s.tetsOf[r]++] = s.size;
+      }
+      s.tets[s.size++] = t;
+    }
+    if (s.size < 2) return false;
+    int endCount = 0;
+    for (int r = 0; r < s.ringSize; ++r) {
+      const bool single = s.tetsOf[r] == 1;
+      const bool surface = single ? bool(onStructure_[s.ringVertex[r]])
+                                  : mesh_.region(s.tets[s.ringTets[r][0]]) != mesh_.region(s.tets[s.ringTets[r][1]]);
+      if (single && !surface) return false;
+      if (surface) {
+        if (endCount == 2) return false;
+        s.ends[endCount++] = r;
+      }
+    }
+    return endCount == 2;
+  }
+
+  // The chains from a to b, one per side (region) of the surface; together the whole shell.
+  bool chainsOf(const Shell& s, std::vector<Chain>& chains) const {
+    const std::int32_t a = s.ringVertex[s.ends[0]];
+    std::size_t covered = 0;
+    for (int side = 0; side < s.tetsOf[s.ends[0]]; ++side) {
+      Chain c;
+      int r = s.ends[0], t = s.ringTets[r][side];
+      c.region = mesh_.region(s.tets[t]);
+      c.polygon.push_back(a);
+      while (true) {
+        c.tets.push_back(s.tets[t]);
+        const std::int32_t next = s.ring[t][0] == s.ringVertex[r] ? s.ring[t][1] : s.ring[t][0];
+        r = 0;
+        while (s.ringVertex[r] != next) ++r;
+        c.polygon.push_back(next);
+        if (r == s.ends[1]) break;
+        if (r == s.ends[0] || s.tetsOf[r] != 2) return false;
+        t = s.ringTets[r][0] == t ? s.ringTets[r][1] : s.ringTets[r][0];
+      }
+      covered += c.tets.size();
+      chains.push_back(std::move(c));
+    }
+    return covered == std::size_t(s.size);
+  }
+
+  // The surface nearly flat at v-x, the new triangles v-a-b and x-b-a facing as the old ones did
+  // and near the input.
+  bool surfaceAllowsFlip(const Chain& first, std::int32_t v, std::int32_t x, std::int32_t a, std::int32_t b) const {
+    static const double cosBend = std::cos(30.0 / kDeg);
+    auto outwardNormal = [&](std::int32_t t, std::int32_t opposite) {
+      const Tet& k = mesh_.tets[t];
+      int i = 0;
+      while (k[i] != opposite) ++i;
+      return unitTriangleNormal(P_[k[kTetFaceVertices[i][0]]], P_[k[kTetFaceVertices[i][1]]], P_[k[kTetFaceVertices[i][2]]]);
+    };
+    const Vec3 n1 = outwardNormal(first.tets.front(), first.polygon[1]);
+    const Vec3 n2 = outwardNormal(first.tets.back(), first.polygon[first.polygon.size() - 2]);
+    if (n1.dot(n2) < cosBend) return false;
+    const Vec3 mean = (n1 + n2).normalized();
+    Vec3 m1 = unitTriangleNormal(P_[v], P_[a], P_[b]), m2 = unitTriangleNormal(P_[x], P_[b], P_[a]);
+    if (m1.dot(mean) < 0) {
+      m1 = -m1;
+      m2 = -m2;
+    }
+    if (m1.dot(mean) < cosBend || m2.dot(mean) < cosBend) return false;
+    const double offset2 = o_.maxOffset * o_.maxOffset;
+    return input_.closest(0.5 * (P_[a] + P_[b]), offset2).triangle >= 0 &&
+           input_.closest((P_[v] + P_[a] + P_[b]) / 3.0, offset2).triangle >= 0 &&
+           input_.closest((P_[x] + P_[a] + P_[b]) / 3.0, offset2).triangle >= 0;
+  }
+
+  // The chain's polygon triangulated for the best smallest dihedral of the new tets from v and
+  // from x (dynamic programming over its sub-polygons); false if no triangulation keeps the bounds.
+  bool triangulate(const Chain& c, std::int32_t v, std::int32_t x, std::vector<Tet>& out) const {
+    const int k = int(c.polygon.size()) - 1;
+    const Vec3 &pv = P_[v], &px = P_[x];
+    const bool positive = (px - pv).cross(P_[c.polygon[0]] - pv).dot(P_[c.polygon[1]] - pv) > 0;
+    auto tetsFor = [&](int i, int m, int j) {
+      const std::int32_t ri = c.polygon[i], rm = c.polygon[m], rj = c.polygon[j];
+      return positive ? std::array<Tet, 2>{Tet{v, ri, rm, rj}, Tet{x, rj, rm, ri}}
+                      : std::array<Tet, 2>{Tet{v, rj, rm, ri}, Tet{x, ri, rm, rj}};
+    };
+    auto quality = [&](int i, int m, int j) {
+      double worst = 180;
+      for (const Tet& t : tetsFor(i, m, j)) {
+        const Vec3 &p0 = P_[t[0]], &p1 = P_[t[1]], &p2 = P_[t[2]], &p3 = P_[t[3]];
+        if ((p1 - p0).cross(p2 - p0).dot(p3 - p0) <= 0) return -1.0;
+        const auto ang = dihedralAngles(p0, p1, p2, p3);
+        const double lo = *std::min_element(ang.begin(), ang.end()), hi = *std::max_element(ang.begin(), ang.end());
+        if (lo < o_.minDihedral || hi > o_.maxDihedral) return -1.0;
+        worst = std::min(worst, lo);
+      }
+      return worst;
+    };
+    // best[i][j]: the best worst angle over the triangulations of polygon i..j (-1: none).
+    std::vector<std::vector<double>> best(k + 1, std::vector<double>(k + 1, 180.0));
+    std::vector<std::vector<int>> apex(k + 1, std::vector<int>(k + 1, -1));
+    for (int len = 2; len <= k; ++len)
+      for (int i = 0; i + len <= k; ++i) {
+        const int j = i + len;
+        best[i][j] = -1;
+        if (len < k && hasEdge(c.polygon[i], c.polygon[j])) continue;
+        for (int m = i + 1; m < j; ++m) {
+          if (best[i][m] < 0 || best[m][j] < 0) continue;
+          const double q = std::min({best[i][m], best[m][j], quality(i, m, j)});
+          if (q > best[i][j]) {
+            best[i][j] = q;
+            apex[i][j] = m;
+          }
+        }
+      }
+    if (best[0][k] < 0) return false;
+    std::vector<std::pair<int, int>> todo{{0, k}};
+    while (!todo.empty()) {
+      const auto [i, j] = todo.back();
+      todo.pop_back();
+      if (j - i < 2) continue;
+      const int m = apex[i][j];
+      for (const Tet& t : tetsFor(i, m, j)) out.push_back(t);
+      todo.push_back({i, m});
+      todo.push_back({m, j});
+    }
+    return true;
+  }
+
+  // Each chain's tets replaced (its old slots first: a chain of k tets becomes 2(k - 1)), and the
+  // surface faces v-x-a and x-v-b (the quad v-b-x-a when v-x runs forward in the first) become
+  // v-b-a and b-x-a in the same slots.
+  void commit(const std::vector<Chain>& chains, const std::vector<std::vector<Tet>>& replacement, std::int32_t v,
+              std::int32_t x, std::int32_t a, std::int32_t b, std::int32_t f1, std::int32_t f2) {
+    for (std::size_t ci = 0; ci < chains.size(); ++ci) {
+      const Chain& c = chains[ci];
+      for (std::int32_t t : c.tets)
+        for (auto u : mesh_.tets[t]) {
+          auto& list = around_[u];
+          list.erase(std::find(list.begin(), list.end(), t));
+        }
+      for (std::size_t k = 0; k < replacement[ci].size(); ++k) {
+        std::int32_t slot;
+        if (k < c.tets.size()) {
+          slot = c.tets[k];
+          mesh_.tets[slot] = replacement[ci][k];
+          mesh_.regions[slot] = c.region;
+        } else {
+          slot = std::int32_t(mesh_.tets.size());
+          mesh_.tets.push_back(replacement[ci][k]);
+          mesh_.regions.push_back(c.region);
+        }
+        for (auto u : mesh_.tets[slot]) around_[u].push_back(slot);
+      }
+    }
+    const TetFace& k1 = mesh_.faces[f1];
+    const bool forward = (k1[0] == v && k1[1] == x) || (k1[1] == v && k1[2] == x) || (k1[2] == v && k1[0] == x);
+    mesh_.faces[f1] = forward ? TetFace{v, b, a} : TetFace{v, a, b};
+    mesh_.faces[f2] = forward ? TetFace{b, x, a} : TetFace{a, x, b};
+    facesOf_[v].erase(std::find(facesOf_[v].begin(), facesOf_[v].end(), f2));
+    facesOf_[x].erase(std::find(facesOf_[x].begin(), facesOf_[x].end(), f1));
+    facesOf_[a].push_back(f2);
+    facesOf_[b].push_back(f1);
+  }
+
+  // Edge v-x flipped to a-b if the rule gains and everything holds; true if it was.
+  bool flip(std::int32_t v, std::int32_t x, FlipRule rule) {
+    if (fixed_[v] || fixed_[x] || valence(v) < 5 || valence(x) < 5) return false;
+    if (rule == FlipRule::Valence && std::max(valence(v), valence(x)) < 10) return false;
+    Shell shell;
+    if (!gatherShell(v, x, shell)) return false;
+    const std::int32_t a = shell.ringVertex[shell.ends[0]], b = shell.ringVertex[shell.ends[1]];
+    auto dev = [](int d) { return (d - 6) * (d - 6); };
+    if (rule == FlipRule::Valence
+            ? dev(valence(v) - 1) + dev(valence(x) - 1) + dev(valence(a) + 1) + dev(valence(b) + 1) >=
+                  dev(valence(v)) + dev(valence(x)) + dev(valence(a)) + dev(valence(b))
+            : std::min(triangleScore({v, b, a}), triangleScore({b, x, a})) <=
+                  std::min(triangleScore({v, x, a}), triangleScore({v, x, b})) + 1e-9)
+      return false;
+    const std::int32_t f1 = faceWith(v, x, a), f2 = faceWith(v, x, b);
+    if (f1 < 0 || f2 < 0 || fixed_[a] || fixed_[b] || hasEdge(a, b)) return false;
+    std::vector<Chain> chains;
+    if (!chainsOf(shell, chains) || !surfaceAllowsFlip(chains[0], v, x, a, b)) return false;
+    std::vector<std::vector<Tet>> replacement(chains.size());
+    for (std::size_t c = 0; c < chains.size(); ++c)
+      if (!triangulate(chains[c], v, x, replacement[c])) return false;
+    commit(chains, replacement, v, x, a, b, f1, f2);
+    return true;
+  }
+
+  TetMesh& mesh_;
+  const std::vector<Vec3>& P_;
+  const std::vector<char>& onStructure_;
+  const TriangleBvh& input_;
+  const SurfaceOptions& o_;
+  std::vector<std::vector<std::int32_t>> around_;   // vertex -> tets
+  std::vector<std::vector<std::int32_t>> facesOf_;  // structure faces around each vertex
+  std::vector<char> fixed_;
+};
+
+std::size_t flipSurfaceEdges(TetMesh& mesh, const std::vector<char>& onStructure, const TriangleBvh& input,
+                             const SurfaceOptions& o, FlipRule rule, const Progress& progress) {
+  return SurfaceEdgeFlips(mesh, onStructure, input, o).run(rule, progress);
 }
 
 }  // namespace
