@@ -673,7 +673,7 @@ private:
   // A little below its own: a fan folded against its sphere (cosines near -1, equal but for
   // rounding) then lets its needles go.
   double outFloorFor(const Vec3& a, const Vec3& b, const Vec3& c, const Spheres& common) const {
-    return std::min(0.2, outward(a, b, c, common) - 0.05);
+    return std::min(0.2, outward(a, b, c, common) - 0.03);
   }
 
   Spheres commonOf3(VH a, VH b, VH c) const { return commonOf(commonOf(label(a), label(b)), label(c)); }
