@@ -690,13 +690,12 @@ public:
         double mixed[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
         D3 linear{0, 0, 0};
         for (const auto& f : s) {
-          const Vec3 &a = w_.points[f[0]], &b = w_.points[f[1]], &c = w_.points[f[2]];
-          D3 area = cross(sub(b, a), sub(c, a));  // doubled: only its direction counts
-          if (dot(area, sub(x0, a)) < 0) area = {-area.x, -area.y, -area.z};
-          areaSum = {areaSum.x + area.x, areaSum.y + area.y, areaSum.z + area.z};
-          const D3 v0 = sub(a, x0), v1 = sub(b, x0), v2 = sub(c, x0);
+          const D3 v0 = sub(w_.points[f[0]], x0), v1 = sub(w_.points[f[1]], x0), v2 = sub(w_.points[f[2]], x0);
           const D3 m = cross(v1 - v0, v2 - v0);
-          const double D = dot(cross(v0, v1), v2);
+          // det(v0, v1, v2) = m·v0 (six times the tet's volume), and m points into the tet (towards
+          // x0) where it is negative.
+          const double D = dot(m, v0);
+          areaSum = D > 0 ? D3{areaSum.x - m.x, areaSum.y - m.y, areaSum.z - m.z} : D3{areaSum.x + m.x, areaSum.y + m.y, areaSum.z + m.z};
           const D3 V{(v0.x + v1.x) + v2.x, (v0.y + v1.y) + v2.y, (v0.z + v1.z) + v2.z};
           const double c2 = 0.2 * ((dot(v0, v0) + dot(v1, v1)) + dot(v2, v2)) - 0.05 * dot(V, V);
           volumes6 += D;
@@ -732,14 +731,22 @@ public:
         // terms in one pass (the cubic ones cancel on the plane).
         const Vec3 n = Vec3(areaSum.x, areaSum.y, areaSum.z).normalized();
         const Vec3 su = n.unitOrthogonal(), sv = n.cross(su);
-        const Eigen::Matrix3d mixedSum = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(&mixed[0][0]);
-        const Eigen::Matrix3d M = 0.15 * volumes6 * Eigen::Matrix3d::Identity() + 0.05 * (mixedSum + mixedSum.transpose());
-        Eigen::Matrix<double, 3, 2> P;
-        P << su, sv;
-        const Eigen::Matrix2d H = 2.0 * P.transpose() * M * P;  // the energy's Hessian on the plane (times 6)
-        if (!(H.determinant() > 0 && H(0, 0) > 0)) return false;
-        const Eigen::Vector2d uv = H.ldlt().solve(-(P.transpose() * Vec3(linear.x, linear.y, linear.z)));
-        out = projectBack(v, x0 + uv.x() * su + uv.y() * sv);
+        // The energy's Hessian on the plane (times 6), 2 P^T M P with P = (su, sv) and
+        // M = 0.15·volumes6·I + 0.05 (mixed + mixed^T), and its gradient at x0; then Cramer's rule.
+        auto form = [&](const Vec3& p, const Vec3& q) {
+          double sum = 0;
+          for (int i = 0; i < 3; ++i)
+            for (int j = 0; j < 3; ++j) sum += p[i] * mixed[i][j] * q[j];
+          return sum;
+        };
+        const double h00 = 0.3 * volumes6 + 0.2 * form(su, su), h11 = 0.3 * volumes6 + 0.2 * form(sv, sv);
+        const double h01 = 0.1 * (form(su, sv) + form(sv, su));
+        const double det = h00 * h11 - h01 * h01;
+        if (!(det > 0 && h00 > 0)) return false;
+        const Vec3 lin(linear.x, linear.y, linear.z);
+        const double g0 = -su.dot(lin), g1 = -sv.dot(lin);
+        const double u = (h11 * g0 - h01 * g1) / det, w = (h00 * g1 - h01 * g0) / det;
+        out = projectBack(v, x0 + u * su + w * sv);
         return true;
       }
     }
