@@ -692,10 +692,11 @@ public:
         for (const auto& f : s) {
           const D3 v0 = sub(w_.points[f[0]], x0), v1 = sub(w_.points[f[1]], x0), v2 = sub(w_.points[f[2]], x0);
           const D3 m = cross(v1 - v0, v2 - v0);
-          // det(v0, v1, v2) = m·v0 (six times the tet's volume), and m points into the tet (towards
-          // x0) where it is negative.
+          // det(v0, v1, v2) = m·v0 (six times the tet's volume); m points into the tet (towards
+          // x0) when it is negative.
           const double D = dot(m, v0);
-          areaSum = D > 0 ? D3{areaSum.x - m.x, areaSum.y - m.y, areaSum.z - m.z} : D3{areaSum.x + m.x, areaSum.y + m.y, areaSum.z + m.z};
+          const double towards = D > 0 ? -1.0 : 1.0;
+          areaSum = {areaSum.x + towards * m.x, areaSum.y + towards * m.y, areaSum.z + towards * m.z};
           const D3 V{(v0.x + v1.x) + v2.x, (v0.y + v1.y) + v2.y, (v0.z + v1.z) + v2.z};
           const double c2 = 0.2 * ((dot(v0, v0) + dot(v1, v1)) + dot(v2, v2)) - 0.05 * dot(V, V);
           volumes6 += D;
