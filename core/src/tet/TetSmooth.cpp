@@ -107,6 +107,37 @@ void chenTerms(const V3<T>& a, const V3<T>& b, const V3<T>& c, const V3<T>& x0, 
   term = {area.x * squares, area.y * squares, area.z * squares};
 }
 
+// Chen's ODT position of x0 from the faces opposite it in its star, `corner(i, k)` the k-th
+// corner of face i; false for a star without volume. Each face's doubled area vector pointing
+// into its tet and six times the volumes: the factors cancel in the quotient. Two faces at a
+// time; the sums still add one face after the other.
+template <class Corner>
+bool chenPosition(const Vec3& x0, std::size_t faces, Corner corner, Vec3& out) {
+  D3 num{0, 0, 0};
+  double volumes6 = 0;
+  std::size_t i = 0;
+  for (; i + 1 < faces; i += 2) {
+    V3<Double2> term;
+    Double2 height;
+    chenTerms(lanes(corner(i, 0), corner(i + 1, 0)), lanes(corner(i, 1), corner(i + 1, 1)),
+              lanes(corner(i, 2), corner(i + 1, 2)), lanes(x0, x0), term, height);
+    for (int k = 0; k < 2; ++k) {
+      num = {num.x + term.x[k], num.y + term.y[k], num.z + term.z[k]};
+      volumes6 += std::abs(height[k]);
+    }
+  }
+  if (i < faces) {
+    D3 term;
+    double height;
+    chenTerms(lanes(corner(i, 0)), lanes(corner(i, 1)), lanes(corner(i, 2)), lanes(x0), term, height);
+    num = {num.x + term.x, num.y + term.y, num.z + term.z};
+    volumes6 += std::abs(height);
+  }
+  if (!(volumes6 > 0)) return false;
+  out = x0 - Vec3(num.x, num.y, num.z) / (2.0 * volumes6);
+  return true;
+}
+
 // The sweeps compare dihedral cosines only with each other, so they keep them as c·|c|, which
 // orders the same as c and needs no square root: for tets (x, a, b, c) of a star given relative
 // to x, their extreme keys, and whether each is clearly positive. Only the three faces at x need
@@ -521,6 +552,7 @@ Vec3 closestOnSegment(const Vec3& p, const Vec3& a, const Vec3& b) {
 
 // Boundary triangles at or above this smallest angle may get worse down to it.
 constexpr double kBoundaryAngleFloor = 25.0;
+const double kBoundaryFloorCos = std::cos(kBoundaryAngleFloor / kDeg);
 // What the improvement raises the smallest angle of boundary triangles towards.
 constexpr double kBoundaryTriangleAim = 30.0;
 // Two boundary faces whose normals differ by less than this may trade their shared edge (edge
@@ -608,13 +640,11 @@ public:
   // With v moved from x0 to x. The fan before matters only when an angle falls below the floor,
   // which the sweeps' boundary rarely has: that test needs no square roots.
   bool fanAnglesAcceptable(std::int32_t v, const Vec3& x, const Vec3& x0) const {
-    static const double floorCos = std::cos(kBoundaryAngleFloor / kDeg);
     if (!fanHasAngleBelowFloor(v, x)) return true;
-    return fanLargestCos(v, x) <= std::max(fanLargestCos(v, x0), floorCos);
+    return fanLargestCos(v, x) <= std::max(fanLargestCos(v, x0), kBoundaryFloorCos);
   }
   bool fanHasAngleBelowFloor(std::int32_t v, const Vec3& x) const {
-    static const double floorCos = std::cos(kBoundaryAngleFloor / kDeg);
-    static const double floorCos2 = floorCos * floorCos;
+    static const double floorCos2 = kBoundaryFloorCos * kBoundaryFloorCos;
     for (std::int32_t f : b_.fan[v]) {
       const TetFace& t = b_.faces[f];
       const Vec3* p[3];
@@ -651,34 +681,7 @@ public:
       case VertexKind::Corner: return false;
       case VertexKind::Inner: {
         if (!o_.moveInner) return false;
-        // Chen's formula with each face's doubled area vector pointing into its tet (towards x0)
-        // and six times the volumes: the factors cancel in the quotient.
-        D3 num{0, 0, 0};
-        double volumes6 = 0;
-        // Two faces at a time; the sums still add one face after the other.
-        std::size_t i = 0;
-        for (; i + 1 < s.size; i += 2) {
-          const auto &f = s.faces[i], &g = s.faces[i + 1];
-          V3<Double2> term;
-          Double2 height;
-          chenTerms(lanes(w_.points[f[0]], w_.points[g[0]]), lanes(w_.points[f[1]], w_.points[g[1]]),
-                    lanes(w_.points[f[2]], w_.points[g[2]]), lanes(x0, x0), term, height);
-          for (int k = 0; k < 2; ++k) {
-            num = {num.x + term.x[k], num.y + term.y[k], num.z + term.z[k]};
-            volumes6 -= height[k];
-          }
-        }
-        if (i < s.size) {
-          const auto& f = s.faces[i];
-          D3 term;
-          double height;
-          chenTerms(lanes(w_.points[f[0]]), lanes(w_.points[f[1]]), lanes(w_.points[f[2]]), lanes(x0), term, height);
-          num = {num.x + term.x, num.y + term.y, num.z + term.z};
-          volumes6 -= height;
-        }
-        if (!(volumes6 > 0)) return false;
-        out = x0 - Vec3(num.x, num.y, num.z) / (2.0 * volumes6);
-        return true;
+        return chenPosition(x0, s.size, [&](std::size_t i, int k) -> const Vec3& { return w_.points[s.faces[i][k]]; }, out);
       }
       case VertexKind::Surface:
       case VertexKind::Crease: {
@@ -1500,20 +1503,17 @@ void addQuality(Metrics& m, const std::string& prefix, const TetMesh& mesh) {
 }  // namespace
 
 Vec3 odtInnerPosition(const std::vector<Vec3>& points, const std::vector<Tet>& star, std::int32_t vertex) {
-  const Vec3 x0 = points[vertex];
-  Vec3 num = Vec3::Zero();
-  double vol = 0;
+  std::vector<std::array<std::int32_t, 3>> faces;
   for (const Tet& t : star) {
-    std::int32_t f[3], n = 0;
+    std::array<std::int32_t, 3> f;
+    int n = 0;
     for (auto v : t)
       if (v != vertex) f[n++] = v;
-    const Vec3 &a = points[f[0]], &b = points[f[1]], &c = points[f[2]];
-    Vec3 area = 0.5 * (b - a).cross(c - a);
-    if (area.dot(x0 - a) < 0) area = -area;
-    num += area * ((a - x0).squaredNorm() + (b - x0).squaredNorm() + (c - x0).squaredNorm()) / 3.0;
-    vol += std::abs(signedVolume(x0, a, b, c));
+    faces.push_back(f);
   }
-  return x0 - num / (2.0 * vol);
+  Vec3 out = points[vertex];
+  chenPosition(points[vertex], faces.size(), [&](std::size_t i, int k) -> const Vec3& { return points[faces[i][k]]; }, out);
+  return out;
 }
 
 TetSmoothResult smoothTets(const TetMesh& input, const TetSmoothOptions& o, const Progress& progress) {
