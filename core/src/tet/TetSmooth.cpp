@@ -856,7 +856,7 @@ const std::vector<Vec3>& compassDirections() {
 
 // Compass search for the best place of a vertex: steps along `dirs` from 0.3·size, halved when
 // no step helps, down to 0.002·size. `place` makes a trial point admissible (or refuses it),
-// `score` rates it.
+// `score(x, bar)` rates it; it may give up with any value below `bar` once x cannot beat it.
 template <class Place, class Score>
 void compassSearch(Vec3& best, double& bestScore, double size, const std::vector<Vec3>& dirs, Place place, Score score) {
   for (double step = 0.3 * size; step > 0.002 * size; step *= 0.5) {
@@ -866,8 +866,9 @@ void compassSearch(Vec3& best, double& bestScore, double size, const std::vector
       for (const Vec3& d : dirs) {
         Vec3 x = best + step * d;
         if (!place(x)) continue;
-        const double sc = score(x);
-        if (sc > bestScore + 1e-12) {
+        const double bar = bestScore + 1e-12;
+        const double sc = score(x, bar);
+        if (sc > bar) {
           bestScore = sc;
           best = x;
           improved = true;
@@ -875,6 +876,26 @@ void compassSearch(Vec3& best, double& bestScore, double size, const std::vector
       }
     }
   }
+}
+
+// The smallest of `count` scores `scoreOf(i)`, or, once one falls below `bar`, that one: the rest
+// need not be scored, as the place cannot reach the bar. The score that stopped the last call
+// (`first`) goes first, as the next place tried usually fails on it too.
+template <class ScoreOf>
+double worstScore(std::size_t count, ScoreOf scoreOf, double bar, std::size_t& first) {
+  if (count == 0) return 1e300;
+  if (first >= count) first = 0;
+  double worst = scoreOf(first);
+  if (worst < bar) return worst;
+  for (std::size_t i = 0; i < count; ++i) {
+    if (i == first) continue;
+    worst = std::min(worst, scoreOf(i));
+    if (worst < bar) {
+      first = i;
+      return worst;
+    }
+  }
+  return worst;
 }
 
 class Improver {
@@ -1008,9 +1029,10 @@ public:
     Vec3 best = x0;
     double bestScore = angleBefore;
     // The fan first (cheap); the star only for a place that would be better.
-    auto score = [&](const Vec3& x) {
+    std::size_t first = 0;
+    auto score = [&](const Vec3& x, double) {
       const double angle = std::acos(std::clamp(smoother_.fanLargestCos(v, x), -1.0, 1.0)) * kDeg;
-      return angle > bestScore + 1e-9 && starWorst(s, x) >= floor ? angle : -1.0;
+      return angle > bestScore + 1e-9 && starWorst(s, x, floor, first) >= floor ? angle : -1.0;
     };
     compassSearch(best, bestScore, size, dirs, place, score);
     if (!(bestScore > angleBefore + 1e-9)) return false;
@@ -1020,11 +1042,17 @@ public:
   }
 
 private:
-  // The worst score of the star s of a vertex placed at x.
+  // The worst score of the star s of a vertex placed at x; with a bar, see worstScore.
   double starWorst(const Star& s, const Vec3& x) const {
-    double worst = 1e300;
-    for (const auto& f : s) worst = std::min(worst, score_(x, w_.points[f[0]], w_.points[f[1]], w_.points[f[2]]));
-    return worst;
+    std::size_t first = 0;
+    return starWorst(s, x, -1e300, first);
+  }
+  double starWorst(const Star& s, const Vec3& x, double bar, std::size_t& first) const {
+    auto scoreOf = [&](std::size_t i) {
+      const auto& f = s.faces[i];
+      return score_(x, w_.points[f[0]], w_.points[f[1]], w_.points[f[2]]);
+    };
+    return worstScore(s.size, scoreOf, bar, first);
   }
 
   // The star's shortest edge from x0 (the scale of a search) and the sum of its opposite faces'
@@ -1105,17 +1133,18 @@ private:
     const std::int32_t m = std::int32_t(w_.points.size());
     double before = 1e300;
     for (std::int32_t t : cavity) before = std::min(before, score_.tet(w_, w_.tets[t]));
-    auto worstAt = [&](const Vec3& x) {
-      double worst = 1e300;
-      for (const Tet& k : filled) {
+    std::size_t first = 0;
+    auto worstAt = [&](const Vec3& x, double bar) {
+      auto scoreOf = [&](std::size_t t) {
+        const Tet& k = filled[t];
         const Vec3* p[4];
         for (int i = 0; i < 4; ++i) p[i] = k[i] == m ? &x : &w_.points[k[i]];
-        worst = std::min(worst, score_(*p[0], *p[1], *p[2], *p[3]));
-      }
-      return worst;
+        return score_(*p[0], *p[1], *p[2], *p[3]);
+      };
+      return worstScore(filled.size(), scoreOf, bar, first);
     };
     Vec3 best = start;
-    double bestScore = worstAt(best);
+    double bestScore = worstAt(best, -1e300);
     compassSearch(best, bestScore, size, compassDirections(), [](const Vec3&) { return true; }, worstAt);
     if (!(bestScore > (anyValid ? 0.0 : before + 1e-9))) return false;
     w_.points.push_back(best);
@@ -1392,7 +1421,8 @@ private:
     if (kind == VertexKind::Corner) return false;
     const OwnedStar owned = starOf(w_, v);
     const Star s = owned.view();
-    auto worstAt = [&](const Vec3& x) { return starWorst(s, x); };
+    std::size_t first = 0;
+    auto worstAt = [&](const Vec3& x, double bar) { return starWorst(s, x, bar, first); };
     const Vec3 x0 = w_.points[v];
     double size;
     Vec3 areaSum;
@@ -1409,7 +1439,7 @@ private:
       dirs = planeDirections(areaSum.normalized());
     }
     Vec3 best = x0;
-    double bestScore = worstAt(x0);
+    double bestScore = worstAt(x0, -1e300);
     const double start = bestScore;
     auto place = [&](Vec3& x) {
       if (kind == VertexKind::Inner) return true;
