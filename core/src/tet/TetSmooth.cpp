@@ -14,6 +14,7 @@
 #include <chrono>
 #include <cmath>
 #include <ctime>
+#include <limits>
 #include <map>
 #include <tuple>
 #include <unordered_map>
@@ -824,12 +825,33 @@ std::vector<std::vector<std::int32_t>> colourClasses(const WorkMesh& w, const Bo
 struct Scorer {
   double minTarget, maxTarget;
   double bulkMin = 0;
-  double operator()(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) const {
+  // Cosine bounds of a bar: a tet whose largest dihedral cosine is above maxCos, or whose smallest
+  // is below minCos, scores below the bar. They save the acos of most refused places; the margin
+  // of 1e-12 is far above the rounding of cos and acos, so the bounds never refuse a tet that
+  // the full score would let pass.
+  struct Bar {
+    double maxCos = 2, minCos = -2;
+  };
+  Bar bar(double value) const {
+    // Below the bar: a smallest angle below `lo` or a largest above `hi` (see operator()).
+    double lo = value * minTarget, hi = 180.0 - value * (180.0 - maxTarget);
+    if (bulkMin > 0 && value > 1.0) {
+      lo = std::max(minTarget, (value - 1.0) * bulkMin);
+      hi = maxTarget;
+    }
+    Bar b;
+    if (lo > 0) b.maxCos = std::cos(std::min(lo, 180.0) / kDeg) + 1e-12;
+    if (hi < 180) b.minCos = std::cos(std::max(hi, 0.0) / kDeg) - 1e-12;
+    return b;
+  }
+  double operator()(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) const { return (*this)(a, b, c, d, Bar()); }
+  double operator()(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, const Bar& bar) const {
     if (!(signedVolume(a, b, c, d) > 0)) return -1;
-    // The extreme angles from the extreme cosines: two acos instead of six (acos is monotonic,
-    // so they are the same numbers).
     CosRange r;
     dihedralCosines(a, b, c, d, r);
+    if (r.maxCos > bar.maxCos || r.minCos < bar.minCos) return -1;
+    // The extreme angles from the extreme cosines: two acos instead of six (acos is monotonic,
+    // so they are the same numbers).
     const double lo = std::acos(std::clamp(r.maxCos, -1.0, 1.0)) * kDeg, hi = std::acos(std::clamp(r.minCos, -1.0, 1.0)) * kDeg;
     const double targets = std::min(lo / minTarget, (180.0 - hi) / (180.0 - maxTarget));
     if (targets < 1.0 || bulkMin <= 0) return targets;
@@ -878,20 +900,36 @@ void compassSearch(Vec3& best, double& bestScore, double size, const std::vector
   }
 }
 
+// What a search keeps between its calls of worstScore: the order of its tets (the one that
+// stopped a call moves to the front, as the next places tried usually fail on one of the last
+// few) and the cosine bounds of the last bar.
+struct WorstScan {
+  std::vector<std::uint32_t> order;
+  double barValue = std::numeric_limits<double>::quiet_NaN();
+  Scorer::Bar bounds;
+  const Scorer::Bar& boundsFor(const Scorer& score, double bar) {
+    if (!(bar == barValue)) {
+      barValue = bar;
+      bounds = score.bar(bar);
+    }
+    return bounds;
+  }
+};
+
 // The smallest of `count` scores `scoreOf(i)`, or, once one falls below `bar`, that one: the rest
-// need not be scored, as the place cannot reach the bar. The score that stopped the last call
-// (`first`) goes first, as the next place tried usually fails on it too.
+// need not be scored, as the place cannot reach the bar.
 template <class ScoreOf>
-double worstScore(std::size_t count, ScoreOf scoreOf, double bar, std::size_t& first) {
-  if (count == 0) return 1e300;
-  if (first >= count) first = 0;
-  double worst = scoreOf(first);
-  if (worst < bar) return worst;
-  for (std::size_t i = 0; i < count; ++i) {
-    if (i == first) continue;
-    worst = std::min(worst, scoreOf(i));
+double worstScore(std::size_t count, ScoreOf scoreOf, double bar, WorstScan& scan) {
+  auto& order = scan.order;
+  if (order.size() != count) {
+    order.resize(count);
+    for (std::size_t i = 0; i < count; ++i) order[i] = std::uint32_t(i);
+  }
+  double worst = 1e300;
+  for (std::size_t p = 0; p < count; ++p) {
+    worst = std::min(worst, scoreOf(order[p]));
     if (worst < bar) {
-      first = i;
+      std::rotate(order.begin(), order.begin() + std::ptrdiff_t(p), order.begin() + std::ptrdiff_t(p) + 1);
       return worst;
     }
   }
@@ -1029,10 +1067,10 @@ public:
     Vec3 best = x0;
     double bestScore = angleBefore;
     // The fan first (cheap); the star only for a place that would be better.
-    std::size_t first = 0;
+    WorstScan scan;
     auto score = [&](const Vec3& x, double) {
       const double angle = std::acos(std::clamp(smoother_.fanLargestCos(v, x), -1.0, 1.0)) * kDeg;
-      return angle > bestScore + 1e-9 && starWorst(s, x, floor, first) >= floor ? angle : -1.0;
+      return angle > bestScore + 1e-9 && starWorst(s, x, floor, scan) >= floor ? angle : -1.0;
     };
     compassSearch(best, bestScore, size, dirs, place, score);
     if (!(bestScore > angleBefore + 1e-9)) return false;
@@ -1044,15 +1082,16 @@ public:
 private:
   // The worst score of the star s of a vertex placed at x; with a bar, see worstScore.
   double starWorst(const Star& s, const Vec3& x) const {
-    std::size_t first = 0;
-    return starWorst(s, x, -1e300, first);
+    WorstScan scan;
+    return starWorst(s, x, -1e300, scan);
   }
-  double starWorst(const Star& s, const Vec3& x, double bar, std::size_t& first) const {
+  double starWorst(const Star& s, const Vec3& x, double bar, WorstScan& scan) const {
+    const Scorer::Bar& bounds = scan.boundsFor(score_, bar);
     auto scoreOf = [&](std::size_t i) {
       const auto& f = s.faces[i];
-      return score_(x, w_.points[f[0]], w_.points[f[1]], w_.points[f[2]]);
+      return score_(x, w_.points[f[0]], w_.points[f[1]], w_.points[f[2]], bounds);
     };
-    return worstScore(s.size, scoreOf, bar, first);
+    return worstScore(s.size, scoreOf, bar, scan);
   }
 
   // The star's shortest edge from x0 (the scale of a search) and the sum of its opposite faces'
@@ -1133,15 +1172,16 @@ private:
     const std::int32_t m = std::int32_t(w_.points.size());
     double before = 1e300;
     for (std::int32_t t : cavity) before = std::min(before, score_.tet(w_, w_.tets[t]));
-    std::size_t first = 0;
+    WorstScan scan;
     auto worstAt = [&](const Vec3& x, double bar) {
+      const Scorer::Bar& bounds = scan.boundsFor(score_, bar);
       auto scoreOf = [&](std::size_t t) {
         const Tet& k = filled[t];
         const Vec3* p[4];
         for (int i = 0; i < 4; ++i) p[i] = k[i] == m ? &x : &w_.points[k[i]];
-        return score_(*p[0], *p[1], *p[2], *p[3]);
+        return score_(*p[0], *p[1], *p[2], *p[3], bounds);
       };
-      return worstScore(filled.size(), scoreOf, bar, first);
+      return worstScore(filled.size(), scoreOf, bar, scan);
     };
     Vec3 best = start;
     double bestScore = worstAt(best, -1e300);
@@ -1421,8 +1461,8 @@ private:
     if (kind == VertexKind::Corner) return false;
     const OwnedStar owned = starOf(w_, v);
     const Star s = owned.view();
-    std::size_t first = 0;
-    auto worstAt = [&](const Vec3& x, double bar) { return starWorst(s, x, bar, first); };
+    WorstScan scan;
+    auto worstAt = [&](const Vec3& x, double bar) { return starWorst(s, x, bar, scan); };
     const Vec3 x0 = w_.points[v];
     double size;
     Vec3 areaSum;
