@@ -826,9 +826,8 @@ struct Scorer {
   double minTarget, maxTarget;
   double bulkMin = 0;
   // Cosine bounds of a bar: a tet whose largest dihedral cosine is above maxCos, or whose smallest
-  // is below minCos, scores below the bar. They save the acos of most refused places; the margin
-  // of 1e-12 is far above the rounding of cos and acos, so the bounds never refuse a tet that
-  // the full score would let pass.
+  // is below minCos, scores below the bar. The margin of 1e-12 is far above the rounding of cos
+  // and acos, so the bounds never refuse a tet that the full score would let pass.
   struct Bar {
     double maxCos = 2, minCos = -2;
   };
@@ -844,14 +843,19 @@ struct Scorer {
     if (hi < 180) b.minCos = std::cos(std::max(hi, 0.0) / kDeg) - 1e-12;
     return b;
   }
-  double operator()(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) const { return (*this)(a, b, c, d, Bar()); }
-  double operator()(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, const Bar& bar) const {
-    if (!(signedVolume(a, b, c, d) > 0)) return -1;
+  double operator()(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) const {
     CosRange r;
+    return cosines(a, b, c, d, r) ? fromCosines(r) : -1.0;
+  }
+  // A tet's extreme dihedral cosines; false if it is inverted or flat (its score is -1).
+  static bool cosines(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, CosRange& r) {
+    if (!(signedVolume(a, b, c, d) > 0)) return false;
     dihedralCosines(a, b, c, d, r);
-    if (r.maxCos > bar.maxCos || r.minCos < bar.minCos) return -1;
-    // The extreme angles from the extreme cosines: two acos instead of six (acos is monotonic,
-    // so they are the same numbers).
+    return true;
+  }
+  // The score is a monotonic function of the two extreme cosines, so that of a set of tets, the
+  // lowest of their scores, is the score of their extreme cosines: two acos for the whole set.
+  double fromCosines(const CosRange& r) const {
     const double lo = std::acos(std::clamp(r.maxCos, -1.0, 1.0)) * kDeg, hi = std::acos(std::clamp(r.minCos, -1.0, 1.0)) * kDeg;
     const double targets = std::min(lo / minTarget, (180.0 - hi) / (180.0 - maxTarget));
     if (targets < 1.0 || bulkMin <= 0) return targets;
@@ -916,24 +920,27 @@ struct WorstScan {
   }
 };
 
-// The smallest of `count` scores `scoreOf(i)`, or, once one falls below `bar`, that one: the rest
-// need not be scored, as the place cannot reach the bar.
-template <class ScoreOf>
-double worstScore(std::size_t count, ScoreOf scoreOf, double bar, WorstScan& scan) {
+// The lowest score of `count` tets (`cosinesOf(i, r)` their extreme cosines, false if inverted),
+// or, once it is certain to be below the bar, -1: the rest need not be looked at.
+template <class CosinesOf>
+double worstScore(const Scorer& score, std::size_t count, CosinesOf cosinesOf, const Scorer::Bar& bar, WorstScan& scan) {
+  if (count == 0) return 1e300;
   auto& order = scan.order;
   if (order.size() != count) {
     order.resize(count);
     for (std::size_t i = 0; i < count; ++i) order[i] = std::uint32_t(i);
   }
-  double worst = 1e300;
+  CosRange all;
   for (std::size_t p = 0; p < count; ++p) {
-    worst = std::min(worst, scoreOf(order[p]));
-    if (worst < bar) {
+    CosRange r;
+    const bool valid = cosinesOf(order[p], r);
+    all = {std::max(all.maxCos, r.maxCos), std::min(all.minCos, r.minCos)};
+    if (!valid || all.maxCos > bar.maxCos || all.minCos < bar.minCos) {
       std::rotate(order.begin(), order.begin() + std::ptrdiff_t(p), order.begin() + std::ptrdiff_t(p) + 1);
-      return worst;
+      return -1.0;
     }
   }
-  return worst;
+  return score.fromCosines(all);
 }
 
 class Improver {
@@ -1086,12 +1093,11 @@ private:
     return starWorst(s, x, -1e300, scan);
   }
   double starWorst(const Star& s, const Vec3& x, double bar, WorstScan& scan) const {
-    const Scorer::Bar& bounds = scan.boundsFor(score_, bar);
-    auto scoreOf = [&](std::size_t i) {
+    auto cosinesOf = [&](std::size_t i, CosRange& r) {
       const auto& f = s.faces[i];
-      return score_(x, w_.points[f[0]], w_.points[f[1]], w_.points[f[2]], bounds);
+      return Scorer::cosines(x, w_.points[f[0]], w_.points[f[1]], w_.points[f[2]], r);
     };
-    return worstScore(s.size, scoreOf, bar, scan);
+    return worstScore(score_, s.size, cosinesOf, scan.boundsFor(score_, bar), scan);
   }
 
   // The star's shortest edge from x0 (the scale of a search) and the sum of its opposite faces'
@@ -1174,14 +1180,13 @@ private:
     for (std::int32_t t : cavity) before = std::min(before, score_.tet(w_, w_.tets[t]));
     WorstScan scan;
     auto worstAt = [&](const Vec3& x, double bar) {
-      const Scorer::Bar& bounds = scan.boundsFor(score_, bar);
-      auto scoreOf = [&](std::size_t t) {
+      auto cosinesOf = [&](std::size_t t, CosRange& r) {
         const Tet& k = filled[t];
         const Vec3* p[4];
         for (int i = 0; i < 4; ++i) p[i] = k[i] == m ? &x : &w_.points[k[i]];
-        return score_(*p[0], *p[1], *p[2], *p[3], bounds);
+        return Scorer::cosines(*p[0], *p[1], *p[2], *p[3], r);
       };
-      return worstScore(filled.size(), scoreOf, bar, scan);
+      return worstScore(score_, filled.size(), cosinesOf, scan.boundsFor(score_, bar), scan);
     };
     Vec3 best = start;
     double bestScore = worstAt(best, -1e300);
