@@ -826,22 +826,42 @@ struct Scorer {
   double minTarget, maxTarget;
   double bulkMin = 0;
   // Cosine bounds of a bar: a tet whose largest dihedral cosine is above maxCos, or whose smallest
-  // is below minCos, scores below the bar. The margin of 1e-12 is far above the rounding of cos
-  // and acos, so the bounds never refuse a tet that the full score would let pass.
+  // is below minCos, scores below the bar; one whose largest is below clearMaxCos and whose
+  // smallest is above clearMinCos does not. The margin of 1e-12 is far above the rounding of cos
+  // and acos, so the bounds never decide a tet the other way than its score would.
   struct Bar {
-    double maxCos = 2, minCos = -2;
+    double maxCos = 1e300, minCos = -1e300;
+    double clearMaxCos = -1e300, clearMinCos = 1e300;
   };
   Bar bar(double value) const {
-    // Below the bar: a smallest angle below `lo` or a largest above `hi` (see operator()).
+    Bar b;
+    if (bulkMin > 0 && value > 2.0) {
+      b.maxCos = -1e300;  // every score is below
+      return b;
+    }
+    // Below the bar exactly when the smallest angle is below `lo` or the largest above `hi`
+    // (see fromCosines).
     double lo = value * minTarget, hi = 180.0 - value * (180.0 - maxTarget);
     if (bulkMin > 0 && value > 1.0) {
       lo = std::max(minTarget, (value - 1.0) * bulkMin);
       hi = maxTarget;
     }
-    Bar b;
-    if (lo > 0) b.maxCos = std::cos(std::min(lo, 180.0) / kDeg) + 1e-12;
-    if (hi < 180) b.minCos = std::cos(std::max(hi, 0.0) / kDeg) - 1e-12;
+    const double cosLo = std::cos(std::clamp(lo, 0.0, 180.0) / kDeg), cosHi = std::cos(std::clamp(hi, 0.0, 180.0) / kDeg);
+    b.maxCos = lo > 0 ? cosLo + 1e-12 : 1e300;
+    b.clearMaxCos = lo > 0 ? cosLo - 1e-12 : 1e300;
+    b.minCos = hi < 180 ? cosHi - 1e-12 : -1e300;
+    b.clearMinCos = hi < 180 ? cosHi + 1e-12 : -1e300;
     return b;
+  }
+  // Whether a tet of extreme cosines r scores below `value`, `bar` being bar(value).
+  bool below(const CosRange& r, double value, const Bar& bar) const {
+    if (r.maxCos > bar.maxCos || r.minCos < bar.minCos) return true;
+    if (r.maxCos < bar.clearMaxCos && r.minCos > bar.clearMinCos) return false;
+    return fromCosines(r) < value;
+  }
+  bool tetBelow(const WorkMesh& w, const Tet& t, double value, const Bar& bar) const {
+    CosRange r;
+    return !cosines(w.points[t[0]], w.points[t[1]], w.points[t[2]], w.points[t[3]], r) || below(r, value, bar);
   }
   double operator()(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) const {
     CosRange r;
@@ -1513,10 +1533,13 @@ std::size_t raiseWorstTets(WorkMesh& work, Boundary& boundary, const Smoother& s
   const Scorer score{o.targetMinAngle, o.targetMaxAngle};
   Improver mover(work, boundary, smoother, score);
   std::vector<std::pair<double, std::int32_t>> scores(work.tets.size());
+  const Scorer::Bar targets = score.bar(1.0);
   for (int round = 0; round < 4; ++round) {
     progress.throwIfCancelled();
+    // Only the tets below the targets are picked: the others need no exact score.
     tbb::parallel_for(std::size_t(0), work.tets.size(), [&](std::size_t t) {
-      scores[t] = {work.alive[t] ? score.tet(work, work.tets[t]) : 1e300, std::int32_t(t)};
+      const bool below = work.alive[t] && score.tetBelow(work, work.tets[t], 1.0, targets);
+      scores[t] = {below ? score.tet(work, work.tets[t]) : 1e300, std::int32_t(t)};
     });
     const std::size_t count = std::min(scores.size(), std::max<std::size_t>(16, scores.size() / 1000));
     std::partial_sort(scores.begin(), scores.begin() + std::ptrdiff_t(count), scores.end());
@@ -1545,8 +1568,9 @@ int improveTets(WorkMesh& work, Improver& improver, const Scorer& score, Smoothe
     progress.throwIfCancelled();
     progress.report(from + (to - from) * pass / passes, "improving the worst tets");
     std::vector<char> bad(work.tets.size(), 0);
+    const Scorer::Bar goal = score.bar(score.goal());
     tbb::parallel_for(std::size_t(0), work.tets.size(), [&](std::size_t t) {
-      bad[t] = work.alive[t] && score.tet(work, work.tets[t]) < score.goal();
+      bad[t] = work.alive[t] && score.tetBelow(work, work.tets[t], score.goal(), goal);
     });
     std::size_t changed = 0;
     std::vector<std::int32_t> touched;
@@ -1569,9 +1593,9 @@ int improveTets(WorkMesh& work, Improver& improver, const Scorer& score, Smoothe
   return pass;
 }
 
-void addQuality(Metrics& m, const std::string& prefix, const TetMesh& mesh) {
+void addQuality(Metrics& m, const std::string& prefix, const TetQuality& quality) {
   Metrics q;
-  addTetMetrics(q, analyzeTets(mesh), true);
+  addTetMetrics(q, quality, true);
   m.merge(prefix, q);
 }
 
@@ -1599,8 +1623,8 @@ TetSmoothResult smoothTets(const TetMesh& input, const TetSmoothOptions& o, cons
   if (q0.facesSharedByMoreThanTwo)
     throw InputError("the mesh is not conforming: " + std::to_string(q0.facesSharedByMoreThanTwo) + " faces belong to more than two tetrahedra");
   TetMesh start = input;
-  orientPositively(start);
-  addQuality(result.metrics, "before", start);
+  // The input's analysis is that of the mesh before unless orienting turned its tets.
+  addQuality(result.metrics, "before", orientPositively(start) ? analyzeTets(start) : q0);
 
   auto clock = std::chrono::steady_clock::now();
   Boundary boundary = findBoundary(start, o.featureAngle);
@@ -1689,7 +1713,7 @@ TetSmoothResult smoothTets(const TetMesh& input, const TetSmoothOptions& o, cons
     result.metrics.set("improve.bulk_changes", second.flips + second.removals + second.moves + second.boundaryFlips);
   }
   result.mesh = work.toMesh(start, boundary);
-  addQuality(result.metrics, "after", result.mesh);
+  addQuality(result.metrics, "after", analyzeTets(result.mesh));
   double v0 = 0, v1 = 0;
   for (std::size_t t = 0; t < start.tets.size(); ++t) v0 += start.signedVolume(t);
   for (std::size_t t = 0; t < result.mesh.tets.size(); ++t) v1 += result.mesh.signedVolume(t);
