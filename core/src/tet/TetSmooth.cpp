@@ -11,6 +11,7 @@
 #include <Eigen/Dense>
 
 #include <algorithm>
+#include <bit>
 #include <chrono>
 #include <cmath>
 #include <ctime>
@@ -1076,6 +1077,39 @@ public:
   // whose boundary was split by their generator (TetGen's Steiner points) stay stuck without.
   bool improveBoundaryTriangles(std::int32_t v) {
     if (b_.kind[v] != VertexKind::Surface) return false;
+    const std::uint64_t fingerprint = starFingerprint(v);
+    if (failedBefore(failedFanMoves_, v, fingerprint)) return false;
+    if (!searchFan(v)) {
+      failedFanMoves_[v] = fingerprint;
+      return false;
+    }
+    return true;
+  }
+
+private:
+  // A fingerprint of the star of v: its tets in order, their corners and the corners' places.
+  // The searches of a vertex depend on nothing else that changes, so one that failed fails again
+  // while its star's fingerprint is the same (and is not repeated).
+  std::uint64_t starFingerprint(std::int32_t v) const {
+    std::uint64_t h = 0x9e3779b97f4a7c15ull;
+    auto mix = [&h](std::uint64_t x) {
+      h = (h ^ x) * 0xff51afd7ed558ccdull;
+      h ^= h >> 32;
+    };
+    mix(std::uint64_t(v));
+    for (std::int32_t t : w_.around[v])
+      for (std::int32_t u : w_.tets[t]) {
+        mix(std::uint64_t(std::uint32_t(u)));
+        for (int k = 0; k < 3; ++k) mix(std::bit_cast<std::uint64_t>(w_.points[u][k]));
+      }
+    return h;
+  }
+  static bool failedBefore(std::vector<std::uint64_t>& failed, std::int32_t v, std::uint64_t fingerprint) {
+    if (failed.size() <= std::size_t(v)) failed.resize(std::size_t(v) + 1, 0);
+    return failed[v] == fingerprint;
+  }
+
+  bool searchFan(std::int32_t v) {
     const Vec3 x0 = w_.points[v];
     const double angleBefore = std::acos(std::clamp(smoother_.fanLargestCos(v, x0), -1.0, 1.0)) * kDeg;
     if (angleBefore >= kBoundaryTriangleAim) return false;
@@ -1106,7 +1140,6 @@ public:
     return true;
   }
 
-private:
   // The worst score of the star s of a vertex placed at x; with a bar, see worstScore.
   double starWorst(const Star& s, const Vec3& x) const {
     WorstScan scan;
@@ -1484,6 +1517,16 @@ private:
   bool optimiseVertex(std::int32_t v) {
     const VertexKind kind = b_.kind[v];
     if (kind == VertexKind::Corner) return false;
+    const std::uint64_t fingerprint = starFingerprint(v);
+    if (failedBefore(failedMoves_, v, fingerprint)) return false;
+    if (!searchVertex(v)) {
+      failedMoves_[v] = fingerprint;
+      return false;
+    }
+    return true;
+  }
+  bool searchVertex(std::int32_t v) {
+    const VertexKind kind = b_.kind[v];
     const OwnedStar owned = starOf(w_, v);
     const Star s = owned.view();
     WorstScan scan;
@@ -1521,6 +1564,8 @@ private:
   WorkMesh& w_;
   Boundary& b_;
   bool inTrial_ = false;  // within insertAndRepair: no second trial, no change of boundary faces
+  // The star fingerprints at which the searches of each vertex last failed.
+  std::vector<std::uint64_t> failedMoves_, failedFanMoves_;
   const Smoother& smoother_;
   const Scorer& score_;
 };
@@ -1564,14 +1609,29 @@ std::size_t raiseWorstTets(WorkMesh& work, Boundary& boundary, const Smoother& s
 int improveTets(WorkMesh& work, Improver& improver, const Scorer& score, Smoother* smoother, int passes,
                 const Progress& progress, double from, double to) {
   int pass = 0;
+  const Scorer::Bar goal = score.bar(score.goal());
+  // The tets below the goal at each pass; a tet that is as it was at the last scan (the same
+  // corners, not moved, alive or not) keeps its answer.
+  std::vector<char> bad, scannedAlive;
+  std::vector<Tet> scannedTets;
+  std::vector<Vec3> scannedPoints;
   for (; pass < passes; ++pass) {
     progress.throwIfCancelled();
     progress.report(from + (to - from) * pass / passes, "improving the worst tets");
-    std::vector<char> bad(work.tets.size(), 0);
-    const Scorer::Bar goal = score.bar(score.goal());
+    bad.resize(work.tets.size(), 0);
     tbb::parallel_for(std::size_t(0), work.tets.size(), [&](std::size_t t) {
-      bad[t] = work.alive[t] && score.tetBelow(work, work.tets[t], score.goal(), goal);
+      const Tet& k = work.tets[t];
+      const bool unchanged = t < scannedTets.size() && scannedAlive[t] == work.alive[t] && scannedTets[t] == k &&
+                             std::all_of(k.begin(), k.end(), [&](std::int32_t v) { return scannedPoints[v] == work.points[v]; });
+      if (!unchanged) bad[t] = work.alive[t] && score.tetBelow(work, k, score.goal(), goal);
     });
+    // Into kept storage (as large as the mesh's): fresh pages for each pass cost more than the copy.
+    scannedTets.reserve(work.tets.capacity());
+    scannedAlive.reserve(work.alive.capacity());
+    scannedPoints.reserve(work.points.capacity());
+    scannedTets = work.tets;
+    scannedAlive = work.alive;
+    scannedPoints = work.points;
     std::size_t changed = 0;
     std::vector<std::int32_t> touched;
     for (std::size_t t = 0; t < bad.size(); ++t) {
