@@ -90,7 +90,7 @@ void benchOdt(const TetMesh& mesh) {
                 "min dihedral %.2f -> %.2f°\n",
                 threads ? "one thread" : "all threads", r.metrics.number("odt.relocations_per_second") / 1e6,
                 r.metrics.number("odt.relocations_per_cpu_second") / 1e6,
-                r.metrics.number("odt.relocations_tried"), r.metrics.number("odt.setup_seconds"),
+                r.metrics.number("odt.relocations_tried"), r.metrics.number("seconds.setup"),
                 r.metrics.number("before.tets.min_dihedral"), r.metrics.number("after.tets.min_dihedral"));
   }
 }

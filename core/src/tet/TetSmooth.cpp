@@ -5,6 +5,7 @@
 #include <bimesh/tet/TetSmooth.h>
 
 #include "tet/VertexClasses.h"
+#include "util/PhaseTimer.h"
 
 #include <tbb/parallel_for.h>
 
@@ -1678,6 +1679,7 @@ Vec3 odtInnerPosition(const std::vector<Vec3>& points, const std::vector<Tet>& s
 TetSmoothResult smoothTets(const TetMesh& input, const TetSmoothOptions& o, const Progress& progress) {
   TetSmoothResult result;
   if (input.tets.empty()) throw InputError("the mesh has no tetrahedra");
+  util::PhaseTimer timer(result.metrics);
   const TetQuality q0 = analyzeTets(input);
   if (q0.inverted) throw InputError("the mesh has " + std::to_string(q0.inverted) + " inverted or flat tetrahedra; smoothing needs a valid mesh");
   if (q0.facesSharedByMoreThanTwo)
@@ -1685,8 +1687,8 @@ TetSmoothResult smoothTets(const TetMesh& input, const TetSmoothOptions& o, cons
   TetMesh start = input;
   // The input's analysis is that of the mesh before unless orienting turned its tets.
   addQuality(result.metrics, "before", orientPositively(start) ? analyzeTets(start) : q0);
+  timer.lap("check");
 
-  auto clock = std::chrono::steady_clock::now();
   Boundary boundary = findBoundary(start, o.featureAngle);
   boundary.facesListed = start.faces.size() == boundary.faces.size() && start.faceMarkers.size() == start.faces.size();
   WorkMesh work(start);
@@ -1694,8 +1696,8 @@ TetSmoothResult smoothTets(const TetMesh& input, const TetSmoothOptions& o, cons
   std::size_t relocations = 0, moved = 0;
   const auto classes = colourClasses(work, boundary);
   SweepStars stars = sweepStars(work);
-  result.metrics.set("odt.setup_seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - clock).count());
-  clock = std::chrono::steady_clock::now();
+  timer.lap("setup");
+  const auto clock = std::chrono::steady_clock::now();
   const std::clock_t cpuStart = std::clock();
   // A vertex whose move was refused gets the same answer again until it or a neighbour moves,
   // so each sweep tries only the vertices whose star changed in the one before.
@@ -1737,7 +1739,9 @@ TetSmoothResult smoothTets(const TetMesh& input, const TetSmoothOptions& o, cons
   // Per core: the sweeps' processor time over all threads (other programs' load does not count).
   const double cpuSeconds = double(std::clock() - cpuStart) / CLOCKS_PER_SEC;
   result.metrics.set("odt.relocations_per_cpu_second", double(relocations) / std::max(1e-9, cpuSeconds));
+  timer.lap("sweeps");
   if (o.iterations > 0) result.metrics.set("odt.worst_vertex_moves", raiseWorstTets(work, boundary, smoother, o, progress));
+  timer.lap("worst_tets");
 
   if (o.improve) {
     // Aim a little beyond the targets, so that the last improvements clear them with a margin.
@@ -1761,8 +1765,10 @@ TetSmoothResult smoothTets(const TetMesh& input, const TetSmoothOptions& o, cons
     bulk.bulkMin = o.bulkMinAngle;
     Improver second(work, boundary, smoother, bulk);
     second.insertVertices = o.insertVertices;
+    timer.lap("improve");
     if (o.bulkMinAngle > 0)
       result.metrics.set("improve.bulk_passes", improveTets(work, second, bulk, nullptr, o.improvePasses, progress, 0.9, 0.95));
+    timer.lap("bulk");
     result.metrics.set("improve.flips23", first.flips + second.flips);
     result.metrics.set("improve.edge_removals", first.removals + second.removals);
     result.metrics.set("improve.vertex_moves", first.moves + second.moves);
@@ -1787,6 +1793,7 @@ TetSmoothResult smoothTets(const TetMesh& input, const TetSmoothOptions& o, cons
     const double diag = start.bounds().diagonal();
     result.metrics.set("boundary_hausdorff_relative", surfaceDistance(after, before, 20000, 5).hausdorff / diag);
   }
+  timer.lap("measure");
   return result;
 }
 
