@@ -1078,9 +1078,11 @@ public:
   // whose boundary was split by their generator (TetGen's Steiner points) stay stuck without.
   bool improveBoundaryTriangles(std::int32_t v) {
     if (b_.kind[v] != VertexKind::Surface) return false;
+    const double angleBefore = std::acos(std::clamp(smoother_.fanLargestCos(v, w_.points[v]), -1.0, 1.0)) * kDeg;
+    if (angleBefore >= kBoundaryTriangleAim) return false;
     const std::uint64_t fingerprint = starFingerprint(v);
     if (failedBefore(failedFanMoves_, v, fingerprint)) return false;
-    if (!searchFan(v)) {
+    if (!searchFan(v, angleBefore)) {
       failedFanMoves_[v] = fingerprint;
       return false;
     }
@@ -1110,10 +1112,8 @@ private:
     return failed[v] == fingerprint;
   }
 
-  bool searchFan(std::int32_t v) {
+  bool searchFan(std::int32_t v, double angleBefore) {
     const Vec3 x0 = w_.points[v];
-    const double angleBefore = std::acos(std::clamp(smoother_.fanLargestCos(v, x0), -1.0, 1.0)) * kDeg;
-    if (angleBefore >= kBoundaryTriangleAim) return false;
     const OwnedStar owned = starOf(w_, v);
     const Star s = owned.view();
     const double floor = std::min(starWorst(s, x0), 1.0) - 1e-12;
