@@ -106,8 +106,22 @@ TetMesh cubeTets(int n, double h) {
   return mesh;
 }
 
+namespace {
+// The test process's scratch directory, removed when the process ends (BIMESH_KEEP_TEST_FILES=1
+// keeps it, to look at the files of a failed test).
+struct ScratchRoot {
+  std::filesystem::path path = std::filesystem::temp_directory_path() / ("bimesh-test-" + std::to_string(::getpid()));
+  ~ScratchRoot() {
+    if (std::getenv("BIMESH_KEEP_TEST_FILES")) return;
+    std::error_code ignored;
+    std::filesystem::remove_all(path, ignored);
+  }
+};
+}  // namespace
+
 std::filesystem::path scratchDir(const std::string& name) {
-  auto dir = std::filesystem::temp_directory_path() / ("bimesh-test-" + std::to_string(::getpid())) / name;
+  static const ScratchRoot root;
+  auto dir = root.path / name;
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
