@@ -334,12 +334,16 @@ RemeshResult remeshSurface(const SurfaceMesh& input, const RemeshOptions& o, con
     IsotropicOptions iso;
     iso.targetEdge = o.targetEdge > 0 ? o.targetEdge : h;
     iso.iterations = 4;
+    // Thin walls and gaps (a cell or two across) are where splits, flips and moves made faces
+    // cross (6 pairs on the myocardial membranes): checked there.
+    iso.avoidCrossings = true;
     const Progress remeshProgress = progress.subRange(0.55, 0.80);
     remeshIsotropic(mesh, iso, shape, &remeshProgress);
-    improveByFlips(mesh);
+    improveByFlips(mesh, 15.0, true);
     AngleRepairOptions repair;
     repair.minAngle = o.minAngle;
     repair.maxAngle = o.maxAngle;
+    repair.avoidCrossings = true;
     const Progress repairProgress = progress.subRange(0.80, 0.95);
     const AngleRepairReport rr = repairAngles(mesh, repair, shape, &repairProgress);
     metrics.set("repair.bad_before", rr.badBefore);

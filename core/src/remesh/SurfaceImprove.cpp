@@ -1,3 +1,4 @@
+#include <bimesh/geometry/SelfIntersection.h>
 #include <bimesh/geometry/TriangleBvh.h>
 #include <bimesh/quality/Quality.h>
 #include <bimesh/remesh/SurfaceImprove.h>
@@ -6,6 +7,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <limits>
+#include <unordered_map>
 
 namespace bimesh {
 namespace {
@@ -156,6 +160,296 @@ double fanMinAngle(const SurfaceMesh& m, VH v, const Vec3& q) {
   return lo;
 }
 
+double meanEdgeLength(const SurfaceMesh& m) {
+  double sum = 0;
+  std::size_t n = 0;
+  for (EH e : m.edges()) {
+    const HH h = m.halfedge_handle(e, 0);
+    sum += (m.position(m.to_vertex_handle(h)) - m.position(m.from_vertex_handle(h))).norm();
+    ++n;
+  }
+  return n ? sum / double(n) : 0.0;
+}
+
+// Whether triangles a and b clearly meet in their shared corners at most: the corners of one that
+// the other lacks lie on one side of the other's plane, by more than rounding could move them.
+// False when unsure; the exact test then decides (it costs a dozen predicates).
+bool clearlyApart(const std::array<Vec3, 3>& a, const std::array<Vec3, 3>& b) {
+  auto oneSide = [](const std::array<Vec3, 3>& s, const std::array<Vec3, 3>& t) {
+    const Vec3 e1 = s[1] - s[0], e2 = s[2] - s[0];
+    const Vec3 n = e1.cross(e2);
+    const double scale = 1e-10 * e1.lpNorm<1>() * e2.lpNorm<1>();
+    int above = 0, below = 0, shared = 0;
+    for (const Vec3& p : t) {
+      if (p == s[0] || p == s[1] || p == s[2]) {
+        ++shared;
+        continue;
+      }
+      const double d = n.dot(p - s[0]), tolerance = scale * (p - s[0]).lpNorm<1>();
+      if (d > tolerance)
+        ++above;
+      else if (d < -tolerance)
+        ++below;
+      else
+        return false;
+    }
+    return shared < 3 && (above == 0 || below == 0);
+  };
+  return oneSide(a, b) || oneSide(b, a);
+}
+
+// Keeps operations from making a face cross another face (a fold over a shared corner included).
+// Only where two parts of the surface face each other within a few edges (thin walls and gaps,
+// tight tubes, folds) can an operation do that: such places are tight (faces with opposite
+// normals in the 3x3x3 cells, two mean edges wide, around), and only there are operations checked
+// exactly, against the faces filed in per-cell lists; elsewhere the check costs a lookup. Faces
+// are filed by their centres with their boxes; a changed face is filed again (`update`), and a
+// query looks at the current geometry, so older entries only cost time. The cells are sparse
+// (hashed), so elongated shapes cost no more than compact ones.
+class CrossingGuard {
+public:
+  // Disabled, it lets everything pass.
+  CrossingGuard(const SurfaceMesh& m, bool enabled) : enabled_(enabled) { build(m); }
+
+  void build(const SurfaceMesh& m) {
+    flags_.clear();
+    lists_.clear();
+    stale_ = false;
+    maxRadius_ = 0;
+    cell_ = 2 * meanEdgeLength(m);
+    if (!enabled_ || !(cell_ > 0)) return;
+    // The octants the face normals point into, per cell; a component within 0.15 of zero counts
+    // as both signs, so that facing sheets along a coordinate plane are not missed.
+    std::unordered_map<std::uint64_t, std::uint8_t> octants;
+    for (FH f : m.faces()) {
+      const auto v = faceVertices(m, f);
+      const Vec3 a = m.position(v[0]), b = m.position(v[1]), c = m.position(v[2]);
+      const Vec3 normal = unitTriangleNormal(a, b, c);
+      std::uint8_t mask = 0xff;
+      for (int k = 0; k < 3; ++k) {
+        if (normal[k] > 0.15) mask &= std::uint8_t(k == 0 ? 0xaa : k == 1 ? 0xcc : 0xf0);
+        if (normal[k] < -0.15) mask &= std::uint8_t(k == 0 ? 0x55 : k == 1 ? 0x33 : 0x0f);
+      }
+      octants[keyOf((a + b + c) / 3.0)] |= mask;
+    }
+    std::vector<std::uint64_t> tight;
+    for (const auto& [key, own] : octants) {
+      std::uint8_t around = 0;
+      forNeighbours(key, 1, [&](std::uint64_t k) {
+        const auto it = octants.find(k);
+        if (it != octants.end()) around |= it->second;
+      });
+      if (around & reverseBits(around)) tight.push_back(key);
+    }
+    // Queries reach up to two cells from a tight cell; a vertex's faces have their centres
+    // within a cell of it.
+    for (std::uint64_t key : tight) flags_[key] |= kTight;
+    for (std::uint64_t key : dilated(tight, 2)) flags_[key] |= kCovered;
+    for (std::uint64_t key : dilated(tight, 3)) flags_[key] |= kNearCovered;
+    refile(m);
+  }
+
+  // After a garbage collection renumbered the faces: they are filed again at the next query.
+  void renumbered() { stale_ = true; }
+
+  bool tight(const Vec3& p) const { return has(keyOf(p), kTight); }
+
+  template <class Faces>
+  void update(const SurfaceMesh& m, const Faces& faces) {
+    for (FH f : faces) file(m, f);
+  }
+  void updateAround(const SurfaceMesh& m, VH v) {
+    if (stale_ || !has(keyOf(m.position(v)), kNearCovered)) return;
+    for (FH f : m.vf_range(v)) file(m, f);
+  }
+
+  // Whether `after` (new faces in place of `replaced`, or `replaced` moved, `before` being their
+  // old corners) cross more pairs of faces than there were: among themselves or with faces
+  // nearby. Only more: where faces crossed already, a change that untangles them passes.
+  // Corners shared by position count as shared (trianglesIntersect). Not for concurrent use: the
+  // first query after `renumbered` files the faces again.
+  using Corners = std::array<Vec3, 3>;
+  bool worsens(const SurfaceMesh& m, const std::vector<Corners>& before, const std::vector<Corners>& after,
+               const std::vector<FH>& replaced) const {
+    if (flags_.empty() || crossings(m, after, replaced, 1) == 0) return false;
+    const std::size_t most = std::numeric_limits<std::size_t>::max();
+    return crossings(m, after, replaced, most) > crossings(m, before, replaced, most);
+  }
+  // The same with `before` from the replaced faces as they are (for changes not made yet).
+  bool worsens(const SurfaceMesh& m, const std::vector<Corners>& after, const std::vector<FH>& replaced) const {
+    if (flags_.empty() || crossings(m, after, replaced, 1) == 0) return false;
+    return worsens(m, cornersOf(m, replaced), after, replaced);
+  }
+  static std::vector<Corners> cornersOf(const SurfaceMesh& m, const std::vector<FH>& faces) {
+    std::vector<Corners> corners;
+    for (FH f : faces) {
+      const auto v = faceVertices(m, f);
+      corners.push_back({m.position(v[0]), m.position(v[1]), m.position(v[2])});
+    }
+    return corners;
+  }
+
+private:
+  // Pairs of crossing faces among `triangles` and between them and the faces nearby other than
+  // `replaced`, counted up to `limit`.
+  std::size_t crossings(const SurfaceMesh& m, const std::vector<Corners>& triangles, const std::vector<FH>& replaced,
+                        std::size_t limit) const {
+    if (stale_) refile(m);
+    std::size_t count = 0;
+    for (std::size_t i = 0; i < triangles.size(); ++i)
+      for (std::size_t j = i + 1; j < triangles.size(); ++j)
+        if (!clearlyApart(triangles[i], triangles[j]) && trianglesIntersect(triangles[i], triangles[j]) && ++count >= limit)
+          return count;
+    BoundingBox box;
+    std::vector<BoundingBox> boxes(triangles.size());
+    for (std::size_t i = 0; i < triangles.size(); ++i) {
+      for (const Vec3& p : triangles[i]) boxes[i].extend(p);
+      box.extend(boxes[i]);
+    }
+    const auto lo = cellOf(box.min - Vec3::Constant(maxRadius_)), hi = cellOf(box.max + Vec3::Constant(maxRadius_));
+    // Entries whose box (as filed) meets a new triangle's; a face that moved since has a newer
+    // entry too, so the current geometry decides.
+    std::vector<int> candidates;
+    for (std::int64_t z = lo[2]; z <= hi[2]; ++z)
+      for (std::int64_t y = lo[1]; y <= hi[1]; ++y)
+        for (std::int64_t x = lo[0]; x <= hi[0]; ++x) {
+          const auto it = lists_.find(pack(x, y, z));
+          if (it == lists_.end()) continue;
+          for (const Entry& entry : it->second)
+            for (const BoundingBox& t : boxes)
+              if (entry.face >= 0 && entry.meets(t)) {
+                candidates.push_back(entry.face);
+                break;
+              }
+        }
+    std::sort(candidates.begin(), candidates.end());
+    candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+    for (int id : candidates) {
+      const FH g = m.face_handle(id);
+      if (m.status(g).deleted() || std::find(replaced.begin(), replaced.end(), g) != replaced.end()) continue;
+      const auto v = faceVertices(m, g);
+      const std::array<Vec3, 3> other{m.position(v[0]), m.position(v[1]), m.position(v[2])};
+      BoundingBox otherBox;
+      for (const Vec3& p : other) otherBox.extend(p);
+      for (std::size_t i = 0; i < triangles.size(); ++i)
+        if (overlap(boxes[i], otherBox) && !clearlyApart(triangles[i], other) && trianglesIntersect(triangles[i], other) &&
+            ++count >= limit)
+          return count;
+    }
+    return count;
+  }
+
+  static constexpr std::uint8_t kTight = 1, kCovered = 2, kNearCovered = 4;
+  static constexpr std::int64_t kBias = std::int64_t(1) << 20;  // cells are 21-bit signed per axis
+
+  // A face and its box as filed (floats rounded outwards).
+  struct Entry {
+    int face;
+    float lo[3], hi[3];
+    bool meets(const BoundingBox& b) const {
+      return lo[0] <= b.max.x() && hi[0] >= b.min.x() && lo[1] <= b.max.y() && hi[1] >= b.min.y() && lo[2] <= b.max.z() &&
+             hi[2] >= b.min.z();
+    }
+  };
+
+  // Octant o's opposite is o ^ 7: bit o goes to bit 7 - o.
+  static std::uint8_t reverseBits(std::uint8_t b) {
+    b = std::uint8_t((b & 0xf0) >> 4 | (b & 0x0f) << 4);
+    b = std::uint8_t((b & 0xcc) >> 2 | (b & 0x33) << 2);
+    return std::uint8_t((b & 0xaa) >> 1 | (b & 0x55) << 1);
+  }
+  static bool overlap(const BoundingBox& a, const BoundingBox& b) {
+    return (a.min.array() <= b.max.array()).all() && (b.min.array() <= a.max.array()).all();
+  }
+  static std::uint64_t pack(std::int64_t x, std::int64_t y, std::int64_t z) {
+    return std::uint64_t(x + kBias) | std::uint64_t(y + kBias) << 21 | std::uint64_t(z + kBias) << 42;
+  }
+  std::array<std::int64_t, 3> cellOf(const Vec3& p) const {
+    std::array<std::int64_t, 3> c;
+    for (int k = 0; k < 3; ++k) c[k] = std::clamp<std::int64_t>(std::int64_t(std::floor(p[k] / cell_)), 8 - kBias, kBias - 8);
+    return c;
+  }
+  std::uint64_t keyOf(const Vec3& p) const {
+    const auto c = cellOf(p);
+    return pack(c[0], c[1], c[2]);
+  }
+  template <class F>
+  static void forNeighbours(std::uint64_t key, int radius, F&& f) {
+    const std::int64_t mask = (std::int64_t(1) << 21) - 1;
+    const std::int64_t x = std::int64_t(key & mask) - kBias, y = std::int64_t(key >> 21 & mask) - kBias,
+                       z = std::int64_t(key >> 42 & mask) - kBias;
+    for (std::int64_t dz = -radius; dz <= radius; ++dz)
+      for (std::int64_t dy = -radius; dy <= radius; ++dy)
+        for (std::int64_t dx = -radius; dx <= radius; ++dx) f(pack(x + dx, y + dy, z + dz));
+  }
+  // The cells within `radius` along each axis of the given ones, one axis at a time.
+  static std::vector<std::uint64_t> dilated(std::vector<std::uint64_t> keys, int radius) {
+    for (int axis = 0; axis < 3; ++axis) {
+      const std::uint64_t step = std::uint64_t(1) << (21 * axis);
+      std::vector<std::uint64_t> grown;
+      grown.reserve(keys.size() * (2 * radius + 1));
+      for (std::uint64_t key : keys)
+        for (int d = -radius; d <= radius; ++d) grown.push_back(key + std::uint64_t(std::int64_t(d)) * step);
+      std::sort(grown.begin(), grown.end());
+      grown.erase(std::unique(grown.begin(), grown.end()), grown.end());
+      keys = std::move(grown);
+    }
+    return keys;
+  }
+  bool has(std::uint64_t key, std::uint8_t flag) const {
+    const auto it = flags_.find(key);
+    return it != flags_.end() && (it->second & flag);
+  }
+  void refile(const SurfaceMesh& m) const {
+    lists_.clear();
+    filedKey_.clear();
+    filedSlot_.clear();
+    maxRadius_ = 0;
+    stale_ = false;
+    for (FH f : m.faces()) file(m, f);
+  }
+  void file(const SurfaceMesh& m, FH f) const {
+    if (flags_.empty() || stale_ || m.status(f).deleted()) return;
+    const auto v = faceVertices(m, f);
+    const Vec3 a = m.position(v[0]), b = m.position(v[1]), c = m.position(v[2]);
+    const Vec3 centre = (a + b + c) / 3.0;
+    const std::uint64_t key = keyOf(centre);
+    if (!has(key, kCovered)) return;
+    maxRadius_ = std::max({maxRadius_, (a - centre).norm(), (b - centre).norm(), (c - centre).norm()});
+    Entry entry;
+    entry.face = f.idx();
+    for (int k = 0; k < 3; ++k) {
+      entry.lo[k] = std::nextafter(float(std::min({a[k], b[k], c[k]})), -INFINITY);
+      entry.hi[k] = std::nextafter(float(std::max({a[k], b[k], c[k]})), INFINITY);
+    }
+    // One entry per face: overwritten in its cell, or moved to the new one.
+    const std::size_t id = std::size_t(f.idx());
+    if (id >= filedKey_.size()) {
+      filedKey_.resize(id + 1, kNone);
+      filedSlot_.resize(id + 1, 0);
+    }
+    if (filedKey_[id] == key) {
+      lists_[key][filedSlot_[id]] = entry;
+      return;
+    }
+    if (filedKey_[id] != kNone) lists_[filedKey_[id]][filedSlot_[id]].face = -1;
+    auto& list = lists_[key];
+    filedKey_[id] = key;
+    filedSlot_[id] = std::uint32_t(list.size());
+    list.push_back(entry);
+  }
+
+  bool enabled_ = true;
+  double cell_ = 0;
+  std::unordered_map<std::uint64_t, std::uint8_t> flags_;
+  mutable double maxRadius_ = 0;
+  mutable bool stale_ = false;
+  mutable std::unordered_map<std::uint64_t, std::vector<Entry>> lists_;
+  static constexpr std::uint64_t kNone = ~std::uint64_t(0);
+  mutable std::vector<std::uint64_t> filedKey_;  // per face: the cell of its entry, kNone: none
+  mutable std::vector<std::uint32_t> filedSlot_;
+};
+
 }  // namespace
 
 // ---------------------------------------------------------------------------------------------
@@ -299,10 +593,18 @@ bool flipGeometry(const SurfaceMesh& m, EH e, EdgeFlipCheck& g) {
   return true;
 }
 
+// Whether flipping e (quad a b c d) leaves the new faces clear of the faces nearby.
+bool flipKeepsClear(const SurfaceMesh& m, EH e, const EdgeFlipCheck& g, const CrossingGuard& guard) {
+  const Vec3 a = m.position(g.a), b = m.position(g.b), c = m.position(g.c), d = m.position(g.d);
+  if (!guard.tight(a) && !guard.tight(b) && !guard.tight(c) && !guard.tight(d)) return true;
+  return !guard.worsens(m, {{c, d, b}, {d, c, a}},
+                        {m.face_handle(m.halfedge_handle(e, 0)), m.face_handle(m.halfedge_handle(e, 1))});
+}
+
 // Flip the edge when the two new triangles are better by `score`, the shape barely changes and
 // nothing folds. Returns true when flipped.
 template <class Score>
-bool tryFlip(SurfaceMesh& m, EH e, double maxDihedral, const Score& score) {
+bool tryFlip(SurfaceMesh& m, EH e, double maxDihedral, const Score& score, CrossingGuard& guard) {
   EdgeFlipCheck g;
   if (!flipGeometry(m, e, g) || !m.is_flip_ok(e)) return false;
   const Vec3 a = m.position(g.a), b = m.position(g.b), c = m.position(g.c), d = m.position(g.d);
@@ -314,7 +616,9 @@ bool tryFlip(SurfaceMesh& m, EH e, double maxDihedral, const Score& score) {
   const double before = std::min(score(a, b, c), score(b, a, d));
   const double after = std::min(score(c, d, b), score(d, c, a));
   if (after <= before + 1e-9) return false;
+  if (!flipKeepsClear(m, e, g, guard)) return false;
   m.flip(e);
+  guard.update(m, std::array<FH, 2>{m.face_handle(m.halfedge_handle(e, 0)), m.face_handle(m.halfedge_handle(e, 1))});
   return true;
 }
 
@@ -335,14 +639,18 @@ bool collapseKeepsCreases(const SurfaceMesh& m, HH h, const Creases& creases) {
 // Collapse halfedge h (from -> to): allowed if topologically fine, no face of the merged star
 // turns over or rotates much, and `accept(worst score after)` agrees.
 template <class Score, class Accept>
-bool tryCollapse(SurfaceMesh& m, HH h, const Creases& creases, const Score& score, const Accept& accept) {
+bool tryCollapse(SurfaceMesh& m, HH h, const Creases& creases, const Score& score, const Accept& accept,
+                 CrossingGuard& guard) {
   if (!m.is_collapse_ok(h) || !collapseKeepsCreases(m, h, creases)) return false;
   const VH from = m.from_vertex_handle(h), to = m.to_vertex_handle(h);
   if (m.is_boundary(from) || m.is_boundary(to)) return false;
   const Vec3 target = m.position(to);
   const FH left = m.face_handle(h), right = m.face_handle(m.opposite_halfedge_handle(h));
   double worst = 1e300;
+  std::vector<std::array<Vec3, 3>> merged;
+  std::vector<FH> star;
   for (FH f : m.vf_range(from)) {
+    star.push_back(f);
     if (f == left || f == right) continue;
     auto fv = faceVertices(m, f);
     Vec3 p[3];
@@ -350,9 +658,12 @@ bool tryCollapse(SurfaceMesh& m, HH h, const Creases& creases, const Score& scor
     const Vec3 fn = unitTriangleNormal(p[0], p[1], p[2]);
     if (fn.dot(m.unitNormal(f)) < 0.5) return false;
     worst = std::min(worst, score(p[0], p[1], p[2]));
+    merged.push_back({p[0], p[1], p[2]});
   }
   if (!accept(worst)) return false;
+  if ((guard.tight(m.position(from)) || guard.tight(target)) && guard.worsens(m, merged, star)) return false;
   m.collapse(h);
+  guard.updateAround(m, to);
   return true;
 }
 
@@ -361,14 +672,31 @@ double edgeLength(const SurfaceMesh& m, EH e) {
   return (m.position(m.to_vertex_handle(h)) - m.position(m.from_vertex_handle(h))).norm();
 }
 
-// Splits edge e at its projected midpoint; the halves of a crease edge stay creases.
-VH splitEdge(SurfaceMesh& m, EH e, const Shape& shape, Creases& creases) {
+// Splits edge e at its projected midpoint; the halves of a crease edge stay creases. Returns an
+// invalid handle, and leaves the mesh alone, when the new faces would cross faces nearby.
+VH splitEdge(SurfaceMesh& m, EH e, const Shape& shape, Creases& creases, CrossingGuard& guard) {
   const HH h = m.halfedge_handle(e, 0);
   const VH a = m.from_vertex_handle(h), b = m.to_vertex_handle(h);
   const bool sharp = creases.sharp(e);
-  const Vec3 mid = 0.5 * (m.position(a) + m.position(b));
-  const VH v = m.add_vertex(SurfaceMesh::toPoint(shape.project(mid, edgeNormal(m, e))));
+  const Vec3 pa = m.position(a), pb = m.position(b);
+  const Vec3 q = shape.project(0.5 * (pa + pb), edgeNormal(m, e));
+  if (guard.tight(pa) || guard.tight(pb) || guard.tight(q)) {
+    std::vector<std::array<Vec3, 3>> halves;
+    std::vector<FH> replaced;
+    for (const HH side : {h, m.opposite_halfedge_handle(h)}) {
+      const FH f = m.face_handle(side);
+      if (!f.is_valid()) continue;
+      const Vec3 from = m.position(m.from_vertex_handle(side)), to = m.position(m.to_vertex_handle(side));
+      const Vec3 apex = m.position(m.to_vertex_handle(m.next_halfedge_handle(side)));
+      halves.push_back({from, q, apex});
+      halves.push_back({q, to, apex});
+      replaced.push_back(f);
+    }
+    if (guard.worsens(m, halves, replaced)) return VH();
+  }
+  const VH v = m.add_vertex(SurfaceMesh::toPoint(q));
   m.split_edge(e, v);
+  guard.updateAround(m, v);
   for (HH out : m.voh_range(v)) {
     const VH w = m.to_vertex_handle(out);
     creases.set(m.edge_handle(out), sharp && (w == a || w == b));
@@ -378,13 +706,14 @@ VH splitEdge(SurfaceMesh& m, EH e, const Shape& shape, Creases& creases) {
 
 }  // namespace
 
-std::size_t improveByFlips(SurfaceMesh& mesh, double maxDihedralChange) {
+std::size_t improveByFlips(SurfaceMesh& mesh, double maxDihedralChange, bool avoidCrossings) {
   std::size_t flips = 0;
   const MinAngleScore score;
+  CrossingGuard guard(mesh, avoidCrossings);
   for (int pass = 0; pass < 20; ++pass) {
     std::size_t now = 0;
     for (EH e : mesh.edges())
-      if (tryFlip(mesh, e, maxDihedralChange, score)) ++now;
+      if (tryFlip(mesh, e, maxDihedralChange, score, guard)) ++now;
     flips += now;
     if (now == 0) break;
   }
@@ -395,16 +724,19 @@ std::size_t improveByFlips(SurfaceMesh& mesh, double maxDihedralChange) {
 
 namespace {
 
+enum class Relaxed { stayed, moved, deferred };
+
 // Tangential relaxation of one vertex: smooth vertices towards the area-weighted centroid in the
 // tangent plane, crease-line vertices towards the middle of their two crease neighbours; back
-// onto the reference, and only if the fan stays valid.
-void relaxVertex(SurfaceMesh& mesh, VH v, const Shape& shape, const Creases& creases) {
-  if (mesh.is_boundary(v)) return;
+// onto the reference, and only if the fan stays valid. In a tight place the move is deferred,
+// with its target: the parallel sweep cannot check it against faces that move meanwhile.
+Relaxed relaxVertex(SurfaceMesh& mesh, VH v, const Shape& shape, const Creases& creases, const CrossingGuard& guard,
+                    Vec3& target) {
+  if (mesh.is_boundary(v)) return Relaxed::stayed;
   const int degree = creases.degree(mesh, v);
-  if (degree == 1 || degree > 2) return;  // a corner
+  if (degree == 1 || degree > 2) return Relaxed::stayed;  // a corner
   const Vec3 p = mesh.position(v);
   const Vec3 n = vertexNormal(mesh, v);
-  Vec3 target;
   if (degree == 2) {
     const auto [a, b] = creases.lineNeighbours(mesh, v);
     target = 0.5 * p + 0.25 * (mesh.position(a) + mesh.position(b));
@@ -418,12 +750,27 @@ void relaxVertex(SurfaceMesh& mesh, VH v, const Shape& shape, const Creases& cre
       centroid += area * (a + b + c) / 3.0;
       weight += area;
     }
-    if (weight <= 0) return;
+    if (weight <= 0) return Relaxed::stayed;
     target = centroid / weight;
     target -= n * n.dot(target - p);
   }
   target = shape.project(target, n);
-  if (fanStaysValid(mesh, v, target, n)) mesh.set_point(v, SurfaceMesh::toPoint(target));
+  if (!fanStaysValid(mesh, v, target, n)) return Relaxed::stayed;
+  if (guard.tight(p) || guard.tight(target)) return Relaxed::deferred;
+  mesh.set_point(v, SurfaceMesh::toPoint(target));
+  return Relaxed::moved;
+}
+
+// Moves v to q unless its fan then crosses more faces than before.
+bool moveIfClear(SurfaceMesh& mesh, VH v, const Vec3& q, const CrossingGuard& guard) {
+  const Vec3 p = mesh.position(v);
+  std::vector<FH> fan;
+  for (FH f : mesh.vf_range(v)) fan.push_back(f);
+  const auto before = CrossingGuard::cornersOf(mesh, fan);
+  mesh.set_point(v, SurfaceMesh::toPoint(q));
+  if (!guard.worsens(mesh, before, CrossingGuard::cornersOf(mesh, fan), fan)) return true;
+  mesh.set_point(v, SurfaceMesh::toPoint(p));
+  return false;
 }
 
 }  // namespace
@@ -444,6 +791,7 @@ void remeshIsotropic(SurfaceMesh& mesh, const IsotropicOptions& options, const S
       progress->report(double(it) / options.iterations);
     }
     creases.mark(mesh);
+    CrossingGuard guard(mesh, options.avoidCrossings);
     // Split long edges at their (projected) midpoints.
     for (int pass = 0; pass < 10; ++pass) {
       std::vector<EH> longEdges;
@@ -451,7 +799,9 @@ void remeshIsotropic(SurfaceMesh& mesh, const IsotropicOptions& options, const S
         if (edgeLength(mesh, e) > 4.0 / 3.0 * target(midpoint(e)) && !(options.keepBoundary && mesh.is_boundary(e)))
           longEdges.push_back(e);
       if (longEdges.empty()) break;
-      for (EH e : longEdges) splitEdge(mesh, e, shape, creases);
+      std::size_t splits = 0;
+      for (EH e : longEdges) splits += splitEdge(mesh, e, shape, creases, guard).is_valid();
+      if (splits == 0) break;
     }
     // Collapse short edges when no long edge results.
     for (EH e : mesh.edges()) {
@@ -464,11 +814,12 @@ void remeshIsotropic(SurfaceMesh& mesh, const IsotropicOptions& options, const S
         for (VH w : mesh.vv_range(from))
           if ((mesh.position(w) - mesh.position(to)).norm() > high) makesLong = true;
         if (makesLong) continue;
-        if (tryCollapse(mesh, h, creases, minAngle, [](double worst) { return worst > 5.0; })) break;
+        if (tryCollapse(mesh, h, creases, minAngle, [](double worst) { return worst > 5.0; }, guard)) break;
       }
     }
     mesh.garbage_collection();
     creases.mark(mesh);
+    guard.renumbered();
     // Flip towards valence 6 (where the angles do not suffer), never across a crease.
     for (EH e : mesh.edges()) {
       EdgeFlipCheck g;
@@ -486,11 +837,25 @@ void remeshIsotropic(SurfaceMesh& mesh, const IsotropicOptions& options, const S
       const double oldMin = std::min(minAngleOf(a, b, c), minAngleOf(b, a, d));
       const double newMin = std::min(minAngleOf(c, d, b), minAngleOf(d, c, a));
       if (newMin < std::min(oldMin, 30.0)) continue;
+      if (!flipKeepsClear(mesh, e, g, guard)) continue;
       mesh.flip(e);
+      guard.update(mesh, std::array<FH, 2>{mesh.face_handle(mesh.halfedge_handle(e, 0)), mesh.face_handle(mesh.halfedge_handle(e, 1))});
     }
     const auto classes = colourClasses(mesh);
-    for (const auto& cls : classes)
-      tbb::parallel_for(std::size_t(0), cls.size(), [&](std::size_t k) { relaxVertex(mesh, cls[k], shape, creases); });
+    std::vector<Relaxed> relaxed;
+    std::vector<Vec3> targets;
+    for (const auto& cls : classes) {
+      relaxed.assign(cls.size(), Relaxed::stayed);
+      targets.resize(cls.size());
+      tbb::parallel_for(std::size_t(0), cls.size(),
+                        [&](std::size_t k) { relaxed[k] = relaxVertex(mesh, cls[k], shape, creases, guard, targets[k]); });
+      for (std::size_t k = 0; k < cls.size(); ++k)
+        if (relaxed[k] == Relaxed::moved) guard.updateAround(mesh, cls[k]);
+      // The deferred moves one by one, each checked against the faces as they are now (the
+      // targets still hold: no neighbour of a vertex is in its class).
+      for (std::size_t k = 0; k < cls.size(); ++k)
+        if (relaxed[k] == Relaxed::deferred && moveIfClear(mesh, cls[k], targets[k], guard)) guard.updateAround(mesh, cls[k]);
+    }
   }
   mesh.garbage_collection();
 }
@@ -503,7 +868,8 @@ namespace {
 // or along its crease line, by pattern search from the current point and the ring centroid,
 // projected onto the shape. Crease corners do not move.
 template <class Score>
-bool relocate(SurfaceMesh& m, VH v, const Score& score, const Shape& shape, const Creases& creases) {
+bool relocate(SurfaceMesh& m, VH v, const Score& score, const Shape& shape, const Creases& creases,
+              CrossingGuard& guard) {
   if (m.is_boundary(v)) return false;
   const int degree = creases.degree(m, v);
   if (degree == 1 || degree > 2) return false;
@@ -557,7 +923,17 @@ bool relocate(SurfaceMesh& m, VH v, const Score& score, const Shape& shape, cons
     }
   }
   if (bestScore <= start + 1e-9) return false;
+  std::vector<FH> fan;
+  for (FH f : m.vf_range(v)) fan.push_back(f);
+  const auto before = CrossingGuard::cornersOf(m, fan);
   m.set_point(v, SurfaceMesh::toPoint(best));
+  if (guard.tight(p) || guard.tight(best)) {
+    if (guard.worsens(m, before, CrossingGuard::cornersOf(m, fan), fan)) {
+      m.set_point(v, SurfaceMesh::toPoint(p));
+      return false;
+    }
+  }
+  guard.updateAround(m, v);
   return true;
 }
 
@@ -580,6 +956,7 @@ AngleRepairReport repairAngles(SurfaceMesh& mesh, const AngleRepairOptions& opti
   };
   report.badBefore = countBad();
   std::size_t previous = report.badBefore;
+  CrossingGuard guard(mesh, options.avoidCrossings);
   for (int pass = 0; pass < options.maxPasses && previous > 0; ++pass) {
     if (progress) {
       progress->throwIfCancelled();
@@ -596,7 +973,7 @@ AngleRepairReport repairAngles(SurfaceMesh& mesh, const AngleRepairOptions& opti
       bool done = false;
       for (HH h : mesh.fh_range(f)) {
         const EH e = mesh.edge_handle(h);
-        if (!creases.sharp(e) && tryFlip(mesh, e, 25.0, score)) {
+        if (!creases.sharp(e) && tryFlip(mesh, e, 25.0, score, guard)) {
           ++report.flips;
           done = true;
           break;
@@ -612,9 +989,9 @@ AngleRepairReport repairAngles(SurfaceMesh& mesh, const AngleRepairOptions& opti
             std::vector<VH> ring;
             for (VH w : mesh.vv_range(v))
               if (std::find(corners.begin(), corners.end(), w) == corners.end()) ring.push_back(w);
-            for (VH w : ring) report.moves += relocate(mesh, w, score, shape, creases);
+            for (VH w : ring) report.moves += relocate(mesh, w, score, shape, creases, guard);
           }
-          if (relocate(mesh, v, score, shape, creases)) {
+          if (relocate(mesh, v, score, shape, creases, guard)) {
             ++report.moves;
             done = true;
             break;
@@ -639,7 +1016,7 @@ AngleRepairReport repairAngles(SurfaceMesh& mesh, const AngleRepairOptions& opti
       const double current = faceScore(f);
       bool collapsed = false;
       for (HH h : {shortest, mesh.opposite_halfedge_handle(shortest)}) {
-        if (tryCollapse(mesh, h, creases, score, [&](double worst) { return worst > current + 1e-9; })) {
+        if (tryCollapse(mesh, h, creases, score, [&](double worst) { return worst > current + 1e-9; }, guard)) {
           ++report.collapses;
           collapsed = true;
           break;
@@ -653,19 +1030,24 @@ AngleRepairReport repairAngles(SurfaceMesh& mesh, const AngleRepairOptions& opti
         const FH other = mesh.face_handle(mesh.opposite_halfedge_handle(longest));
         const double before = std::min(current, faceScore(other));
         const VH a = mesh.from_vertex_handle(longest);
-        const VH nv = splitEdge(mesh, mesh.edge_handle(longest), shape, creases);
-        relocate(mesh, nv, score, shape, creases);
+        const VH nv = splitEdge(mesh, mesh.edge_handle(longest), shape, creases, guard);
+        if (!nv.is_valid()) continue;
+        relocate(mesh, nv, score, shape, creases, guard);
         double after = 1e300;
         for (FH g : mesh.vf_range(nv)) after = std::min(after, faceScore(g));
         if (after > before + 1e-9) {
           ++report.splits;
         } else {
           const HH back = mesh.find_halfedge(nv, a);
-          if (back.is_valid() && mesh.is_collapse_ok(back)) mesh.collapse(back);
+          if (back.is_valid() && mesh.is_collapse_ok(back)) {
+            mesh.collapse(back);
+            guard.updateAround(mesh, a);
+          }
         }
       }
     }
     mesh.garbage_collection();
+    guard.renumbered();
     const std::size_t now = countBad();
     if (now >= previous && pass > 2) {
       previous = now;
@@ -692,6 +1074,7 @@ FitReport fitToPoints(SurfaceMesh& mesh, const std::vector<Vec3>& points, const 
     return w;
   };
   const double tol2 = tolerance * tolerance;
+  CrossingGuard guard(mesh, bounds.avoidCrossings);
   // The star of v stays near the input: its corners (the moved vertex too), face centres, edge
   // midpoints and points between centre and corners within tolerance. Centres and midpoints
   // alone let a moved vertex dig a notch 1.1 cells into the contour-tiled dendrite d001.
@@ -708,6 +1091,32 @@ FitReport fitToPoints(SurfaceMesh& mesh, const std::vector<Vec3>& points, const 
   for (int pass = 0; pass < 12; ++pass) {
     if (progress) progress->throwIfCancelled();
     mesh.garbage_collection();
+    guard.renumbered();
+    // Whether the faces around `moved` (already in place; `old` their positions before) cross
+    // more faces than before.
+    auto crossesAround = [&](const std::vector<VH>& moved, const std::vector<Vec3>& old) {
+      bool tight = false;
+      for (VH w : moved) tight = tight || guard.tight(mesh.position(w));
+      if (!tight) return false;
+      std::vector<FH> faces;
+      for (VH w : moved)
+        for (FH g : mesh.vf_range(w))
+          if (std::find(faces.begin(), faces.end(), g) == faces.end()) faces.push_back(g);
+      std::vector<CrossingGuard::Corners> before;
+      for (FH g : faces) {
+        const auto fv = faceVertices(mesh, g);
+        CrossingGuard::Corners c;
+        for (int k = 0; k < 3; ++k) {
+          const auto at = std::find(moved.begin(), moved.end(), fv[k]);
+          c[k] = at == moved.end() ? mesh.position(fv[k]) : old[std::size_t(at - moved.begin())];
+        }
+        before.push_back(c);
+      }
+      return guard.worsens(mesh, before, CrossingGuard::cornersOf(mesh, faces), faces);
+    };
+    auto fileAround = [&](const std::vector<VH>& moved) {
+      for (VH w : moved) guard.updateAround(mesh, w);
+    };
     const TriangleArrays arrays = toArrays(mesh, false);
     const TriangleBvh bvh(arrays.points, arrays.triangles);
     std::vector<TriangleBvh::ClosestHit> hits(points.size());
@@ -768,7 +1177,10 @@ FitReport fitToPoints(SurfaceMesh& mesh, const std::vector<Vec3>& points, const 
           const Vec3 q = p + reach * ((s + (foot - s) * (0.7 * tolerance / d)) - foot);
           if (!fanStaysValid(mesh, v, q, normal)) continue;
           mesh.set_point(v, SurfaceMesh::toPoint(q));
-          if (starScore(v) >= scoreBefore && worstNear(v) < distBefore && starNearInput(v)) return true;
+          if (starScore(v) >= scoreBefore && worstNear(v) < distBefore && starNearInput(v) && !crossesAround({v}, {p})) {
+            fileAround({v});
+            return true;
+          }
           mesh.set_point(v, SurfaceMesh::toPoint(p));
         }
         return false;
@@ -805,7 +1217,10 @@ FitReport fitToPoints(SurfaceMesh& mesh, const std::vector<Vec3>& points, const 
             valid = fanStaysValid(mesh, moved[k], q, normals[k]);
             mesh.set_point(moved[k], SurfaceMesh::toPoint(q));
           }
-          if (valid && worstScore() >= scoreBefore && worstNear(v) < distBefore && starNearInput(v)) return true;
+          if (valid && worstScore() >= scoreBefore && worstNear(v) < distBefore && starNearInput(v) && !crossesAround(moved, old)) {
+            fileAround(moved);
+            return true;
+          }
           for (std::size_t k = 0; k < moved.size(); ++k) mesh.set_point(moved[k], SurfaceMesh::toPoint(old[k]));
         }
         return false;
@@ -822,13 +1237,16 @@ FitReport fitToPoints(SurfaceMesh& mesh, const std::vector<Vec3>& points, const 
         // A new vertex at the foot point, then towards the far point; undone if it does not help.
         const VH w = mesh.add_vertex(SurfaceMesh::toPoint(foot));
         mesh.split(f, w);
+        fileAround({w});
         if (tryMove(w) && starScore(w) >= 1.0) {
           ++report.inserted;
           done = true;
         } else {
           for (HH h : mesh.voh_range(w))
             if (mesh.is_collapse_ok(h)) {
+              const VH to = mesh.to_vertex_handle(h);
               mesh.collapse(h);
+              fileAround({to});
               break;
             }
         }

@@ -56,6 +56,9 @@ struct IsotropicOptions {
   bool keepBoundary = false;
   // Target edge length at a point, for graded meshes; empty: targetEdge everywhere.
   std::function<double(const Vec3&)> sizing;
+  // Refuse a split, collapse, flip or move that makes faces cross more faces than before (checked
+  // exactly where parts of the surface face each other within a few edges).
+  bool avoidCrossings = false;
 };
 
 // Botsch-Kobbelt isotropic remeshing to a target edge length (or sizing field): split long
@@ -71,6 +74,7 @@ struct AngleRepairOptions {
   double maxAngle = 120.0;
   int maxPasses = 30;
   double featureAngle = 180.0;  // creases: not flipped, collapsed only along, corners kept
+  bool avoidCrossings = false;  // as in IsotropicOptions
 };
 
 struct AngleRepairReport {
@@ -96,11 +100,13 @@ struct FitReport {
 // towards a far point, or a vertex is inserted at the nearest surface point and moved. Catches
 // the sub-cell features (spikes, sharp rims) a grid misses. Deterministic.
 // `input` (the surface the points sample) keeps the moved triangles within tolerance of it too.
+// bounds.avoidCrossings: no move makes faces cross more faces.
 FitReport fitToPoints(SurfaceMesh& mesh, const std::vector<Vec3>& points, const TriangleBvh& input, double tolerance,
                       const AngleRepairOptions& bounds, const Progress* progress = nullptr);
 
 // Flips edges that raise the smaller of the two triangles' minimum angles, where the two
 // triangles are nearly coplanar (so the shape does not change). Returns the number of flips.
-std::size_t improveByFlips(SurfaceMesh& mesh, double maxDihedralChange = 15.0);
+// avoidCrossings: as in IsotropicOptions.
+std::size_t improveByFlips(SurfaceMesh& mesh, double maxDihedralChange = 15.0, bool avoidCrossings = false);
 
 }  // namespace bimesh
