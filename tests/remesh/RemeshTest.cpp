@@ -169,6 +169,43 @@ TEST(Remesh, MyocardialMembranesGetAResolutionThatKeepsTheirWalls) {
   EXPECT_TRUE(logMentions(coarse, "the topology changed: genus 11 ->"));
 }
 
+// The myocardial membranes at the default resolution: thin walls and gaps everywhere, where the
+// isotropic remeshing's splits, flips and moves made 6 pairs of faces cross before it checked
+// them against the faces nearby. The improvement must not change the grid's topology either (the
+// grid itself does: genus 62 instead of 11, see above). One triangle on a sharp fin stays at
+// 15.3°: no flip, move, collapse or split mends it yet.
+TEST(Remesh, MyocardialMembranesStayFreeOfSelfIntersections) {
+  const auto data = test::sharedData();
+  if (data.empty()) GTEST_SKIP() << "shared/data is not present";
+  const ReadResult read = readFile(data / "surface-bio/gamer_complex-myocardial-surfacemesh.off");
+  const SurfaceMesh& in = *read.data.get<SurfaceMesh>();
+  ProgressSink sink;
+  const RemeshResult r = remeshSurface(in, RemeshOptions{}, Progress(sink));
+  const TriangleArrays out = toArrays(r.mesh);
+  const SurfaceQuality q = analyzeSurface(out.points, out.triangles);
+  EXPECT_TRUE(q.closed && q.manifold && q.consistentlyOriented);
+  EXPECT_GT(q.volume, 0.0);
+  EXPECT_EQ(findSelfIntersections(out.points, out.triangles, 10).size(), 0u);
+  EXPECT_LE(q.maxAngle, 120.0);
+  EXPECT_GE(q.minAngle, 15.0);
+  std::size_t below = 0;
+  for (const Triangle& t : out.triangles) {
+    const auto a = triangleAngles(out.points[t[0]], out.points[t[1]], out.points[t[2]]);
+    below += std::min({a[0], a[1], a[2]}) < 25.0;
+  }
+  EXPECT_LE(below, 1u);
+  EXPECT_LE(r.metrics.number("hausdorff_cells"), 1.0);
+  EXPECT_NEAR(r.metrics.number("volume_ratio"), 1.0, 0.01);
+  RemeshOptions gridOnly;
+  gridOnly.improve = false;
+  gridOnly.measure = false;
+  const RemeshResult g = remeshSurface(in, gridOnly, Progress(sink));
+  const SurfaceQuality qg = analyzeSurface(g.mesh);
+  ASSERT_TRUE(q.genus && qg.genus);
+  EXPECT_EQ(*q.genus, *qg.genus);
+  EXPECT_EQ(q.components, qg.components);
+}
+
 // The contour-tiled dendrite d001 at 256 cells: a snap refused there (it would have pinched a
 // flap thinner than a cell) left cuts 0.013 and 0.018 of an edge from one node, a 1.22° triangle
 // that no flip, collapse or move could mend. Spreading those cuts keeps the angle bounds.
