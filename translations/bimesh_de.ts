@@ -371,10 +371,6 @@
         <translation>Oberfläche reparieren</translation>
     </message>
     <message>
-        <source>Cleans up a broken surface as the file holds it: merges near-duplicate vertices, drops faces that repeat another&apos;s vertices, pairs the faces around edges held by three or more into separate sheets (or removes the smallest), splits non-manifold vertices, collapses or flips zero-area faces away, removes vertices no face uses, orients every part outward and finds self-intersections. Faces a reader dropped because they referred to missing vertices are in the reader&apos;s warnings; the holes they left are reported here as border loops, for surface.fill_holes. Self-intersecting surfaces are best rebuilt with surface.remesh.</source>
-        <translation>Bereinigt eine defekte Oberfläche, wie die Datei sie enthält: verschmilzt nahezu doppelte Knoten, verwirft Flächen, die die Knoten einer anderen wiederholen, ordnet die Flächen um Kanten mit drei oder mehr Flächen paarweise getrennten Schichten zu (oder entfernt die kleinsten), trennt nicht-mannigfaltige Knoten auf, beseitigt Flächen ohne Flächeninhalt durch Kollaps oder Flip, entfernt Knoten ohne Flächen, richtet jeden Teil nach außen aus und findet Selbstdurchdringungen. Flächen, die ein Leser verworfen hat, weil sie auf fehlende Knoten verwiesen, stehen in den Warnungen des Lesers; die Löcher, die sie hinterlassen, werden hier als Randschleifen gemeldet, für surface.fill_holes. Sich selbst durchdringende Oberflächen baut man am besten mit surface.remesh neu auf.</translation>
-    </message>
-    <message>
         <source>The surface to repair</source>
         <translation>Die zu reparierende Oberfläche</translation>
     </message>
@@ -665,6 +661,18 @@
     <message>
         <source>No point of the input may end farther than this from the result, nor any point of the result from the input (0.5% of the diagonal by default; 0: no bound). Decimation measures it at the end, tries again tighter when it does not hold, and warns when it still does not</source>
         <translation>Kein Punkt der Eingabe darf weiter als dies vom Ergebnis entfernt liegen, noch ein Punkt des Ergebnisses von der Eingabe (standardmäßig 0.5% der Diagonale; 0: keine Schranke). Die Dezimierung misst das am Ende, versucht es enger noch einmal, wenn es nicht eingehalten ist, und warnt, wenn es dann noch immer nicht eingehalten ist</translation>
+    </message>
+    <message>
+        <source>Cavities face inward</source>
+        <translation>Hohlräume zeigen nach innen</translation>
+    </message>
+    <message>
+        <source>A closed part inside another closed part is a cavity of the solid around it: its normals point into the cavity, so that the surface bounds a volume (as the inner surfaces of a molecule&apos;s solvent-excluded surface). Off: every part faces out of itself, as separate structures do</source>
+        <translation>Ein geschlossener Teil innerhalb eines anderen geschlossenen Teils ist ein Hohlraum des Körpers um ihn: seine Normalen zeigen in den Hohlraum, sodass die Oberfläche ein Volumen begrenzt (wie die inneren Flächen der lösungsmittelausgeschlossenen Oberfläche eines Moleküls). Aus: jeder Teil zeigt aus sich heraus, wie getrennte Strukturen</translation>
+    </message>
+    <message>
+        <source>Cleans up a broken surface as the file holds it: merges near-duplicate vertices, drops faces that repeat another&apos;s vertices, pairs the faces around edges held by three or more into separate sheets (or removes the smallest), splits non-manifold vertices, collapses or flips zero-area faces away, removes vertices no face uses, orients every part outward (a closed part inside another, a cavity, inward) and finds self-intersections. Faces a reader dropped because they referred to missing vertices are in the reader&apos;s warnings; the holes they left are reported here as border loops, for surface.fill_holes. Self-intersecting surfaces are best rebuilt with surface.remesh.</source>
+        <translation>Bereinigt eine defekte Oberfläche, wie die Datei sie enthält: verschmilzt nahezu doppelte Knoten, verwirft Flächen, die die Knoten einer anderen wiederholen, ordnet die Flächen um Kanten mit drei oder mehr Flächen paarweise getrennten Schichten zu (oder entfernt die kleinsten), trennt nicht-mannigfaltige Knoten auf, beseitigt Flächen ohne Flächeninhalt durch Kollaps oder Flip, entfernt Knoten ohne Flächen, richtet jeden Teil nach außen aus (einen geschlossenen Teil innerhalb eines anderen, einen Hohlraum, nach innen) und findet Selbstdurchdringungen. Flächen, die ein Leser verworfen hat, weil sie auf fehlende Knoten verwiesen, stehen in den Warnungen des Lesers; die Löcher, die sie hinterlassen, werden hier als Randschleifen gemeldet, für surface.fill_holes. Sich selbst durchdringende Oberflächen baut man am besten mit surface.remesh neu auf.</translation>
     </message>
 </context>
 <context>

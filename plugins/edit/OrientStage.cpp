@@ -31,6 +31,12 @@ public:
               QT_TRANSLATE_NOOP("bimesh.edit", "Exact for closed parts")},
              {"winding", QT_TRANSLATE_NOOP("bimesh.edit", "Winding number"),
               QT_TRANSLATE_NOOP("bimesh.edit", "Robust to holes")}}),
+        ParamSpec::boolean("cavities", QT_TRANSLATE_NOOP("bimesh.edit", "Cavities face inward"), true)
+            .withHelp(QT_TRANSLATE_NOOP(
+                "bimesh.edit",
+                "A closed part inside another closed part is a cavity of the solid around it: its normals point "
+                "into the cavity, so that the surface bounds a volume (as the inner surfaces of a molecule's "
+                "solvent-excluded surface). Off: every part faces out of itself, as separate structures do")),
         ParamSpec::choice("normals", QT_TRANSLATE_NOOP("bimesh.edit", "Normals"), "outward",
                           {{"outward", QT_TRANSLATE_NOOP("bimesh.edit", "Outward"), ""},
                            {"inward", QT_TRANSLATE_NOOP("bimesh.edit", "Inward"), ""}})};
@@ -43,12 +49,14 @@ public:
     const std::string& test = params.getString("test");
     o.test = test == "volume" ? OrientTest::Volume : test == "winding" ? OrientTest::Winding : OrientTest::Auto;
     o.inward = params.getString("normals") == "inward";
+    o.cavities = params.getBool("cavities");
     OrientReport rep;
     SurfaceMesh result = orientSurface(*mesh, o, &progress, &rep);
     StageOutput out;
     out.metrics.set("orient.parts", rep.parts);
     out.metrics.set("orient.open_parts", rep.openParts);
     out.metrics.set("orient.parts_turned", rep.partsTurned);
+    out.metrics.set("orient.cavities", rep.cavities);
     out.metrics.set("orient.undecided", rep.undecided);
     out.metrics.set("orient.faces_reversed", rep.facesReversed);
     out.info(std::to_string(rep.facesReversed) + " of " + std::to_string(result.n_faces()) +

@@ -19,7 +19,8 @@ public:
         "Cleans up a broken surface as the file holds it: merges near-duplicate vertices, drops faces "
         "that repeat another's vertices, pairs the faces around edges held by three or more into separate "
         "sheets (or removes the smallest), splits non-manifold vertices, collapses or flips zero-area "
-        "faces away, removes vertices no face uses, orients every part outward and finds "
+        "faces away, removes vertices no face uses, orients every part outward (a closed part inside "
+        "another, a cavity, inward) and finds "
         "self-intersections. Faces a reader dropped because they referred to missing vertices are in "
         "the reader's warnings; the holes they left are reported here as border loops, for "
         "surface.fill_holes. Self-intersecting surfaces are best rebuilt with surface.remesh.");

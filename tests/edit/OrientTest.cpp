@@ -1,5 +1,6 @@
-// surface.orient: every part consistent and facing outward, by volume or winding number; the
-// GAMer myocardial mesh with a quarter of its faces flipped comes out consistent.
+// surface.orient: every part consistent and facing outward, by volume or winding number, and
+// cavities inward; the GAMer myocardial mesh with a quarter of its faces flipped comes out
+// consistent.
 
 #include "EditTestSupport.h"
 
@@ -55,6 +56,40 @@ TEST(Orient, EachPartFacesOutwardOrInward) {
   inward.inward = true;
   EXPECT_NEAR(test::expectValid(orient(both, rep, inward), true).volume, -2 * one, 1e-9);
   EXPECT_EQ(rep.partsTurned, 1u);
+}
+
+TEST(Orient, ACavityFacesIntoItAndAnIslandInItOutAgain) {
+  // Three nested spheres, all inside out: a shell (radii 3 and 2) around an island (radius 1).
+  auto sphere = [](double radius, bool insideOut) {
+    TriangleArrays s = test::icosphere(2, radius);
+    if (insideOut)
+      for (Triangle& t : s.triangles) std::swap(t[1], t[2]);
+    return s;
+  };
+  const TriangleArrays nested = joined(joined(sphere(3, true), sphere(2, true)), sphere(1, true));
+  auto volumeOf = [](double radius) {
+    const TriangleArrays s = test::icosphere(2, radius);
+    return analyzeSurface(s.points, s.triangles).volume;
+  };
+  const double solid = volumeOf(3) - volumeOf(2) + volumeOf(1);
+  OrientReport rep;
+  const SurfaceQuality q = test::expectValid(orient(nested, rep), true);
+  EXPECT_EQ(rep.parts, 3u);
+  EXPECT_EQ(rep.cavities, 1u);
+  EXPECT_EQ(rep.partsTurned, 2u);  // the outer sphere and the island; the cavity was right
+  EXPECT_NEAR(q.volume, solid, 1e-9 * solid);
+  // Already right, nothing turns; inward reverses all; without cavities each part faces out.
+  EXPECT_NEAR(test::expectValid(orient(joined(joined(sphere(3, false), sphere(2, true)), sphere(1, false)), rep), true).volume,
+              solid, 1e-9 * solid);
+  EXPECT_EQ(rep.partsTurned, 0u);
+  OrientOptions inward;
+  inward.inward = true;
+  EXPECT_NEAR(test::expectValid(orient(nested, rep, inward), true).volume, -solid, 1e-9 * solid);
+  OrientOptions separate;
+  separate.cavities = false;
+  const double all = volumeOf(3) + volumeOf(2) + volumeOf(1);
+  EXPECT_NEAR(test::expectValid(orient(nested, rep, separate), true).volume, all, 1e-9 * all);
+  EXPECT_EQ(rep.cavities, 0u);
 }
 
 TEST(Orient, OpenHemisphereTurnsOutwardByWindingNumber) {

@@ -119,6 +119,20 @@ TEST(Repair, InsideOutPartsTurnOutward) {
   EXPECT_NEAR(q.volume, 1.0, 1e-12);
 }
 
+TEST(Repair, TheCavitiesOfAMolecularSurfaceStayCavities) {
+  // A sphere with a cavity, as molecule.surface makes them: the cavity faces into the void.
+  TriangleArrays cavity = test::icosphere(2, 0.5);
+  for (Triangle& t : cavity.triangles) std::swap(t[1], t[2]);
+  TriangleArrays solid = test::icosphere(3, 2.0);
+  const std::int32_t offset = std::int32_t(solid.points.size());
+  solid.points.insert(solid.points.end(), cavity.points.begin(), cavity.points.end());
+  for (const Triangle& t : cavity.triangles) solid.triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
+  const double before = analyzeSurface(solid.points, solid.triangles).volume;
+  const RepairResult r = repair(solid);
+  EXPECT_EQ(r.report.facesReversed, 0u);
+  EXPECT_NEAR(test::expectValid(r.mesh, true).volume, before, 1e-12 * before);
+}
+
 TEST(Repair, WithoutOrientPartsAreOnlyMadeConsistent) {
   // An inside-out cube with one face against its neighbours, and an outward tetrahedron apart
   // from it: orient=false turns the one face to agree and leaves both parts facing as they did.

@@ -2,6 +2,9 @@
 #include <bimesh/edit/SurfaceEditing.h>
 #include <bimesh/geometry/WindingNumber.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "edit/Soup.h"
 
 namespace bimesh {
@@ -44,6 +47,28 @@ double windingVote(const TriangleArrays& a, const std::vector<std::uint32_t>& fa
   return vote;
 }
 
+// How many of the closed parts (oriented outward, their winding number `closed`) enclose a part
+// with `faces` (`turned` if they are to be reversed): their winding number just in front of its
+// faces, where the part itself adds nothing. The median over up to 15 faces spread over the
+// part, so that a face close to another part does not decide.
+int enclosingParts(const TriangleArrays& a, const FastWindingNumber& closed, const std::vector<std::uint32_t>& faces,
+                   bool turned) {
+  std::vector<double> levels;
+  const std::size_t step = std::max<std::size_t>(1, faces.size() / 15);
+  for (std::size_t i = 0; i < faces.size(); i += step) {
+    const Triangle& t = a.triangles[faces[i]];
+    const Vec3 &p = a.points[t[0]], &q = a.points[t[1]], &r = a.points[t[2]];
+    const Vec3 n = (turned ? -1.0 : 1.0) * (q - p).cross(r - p);
+    const double area = n.norm();
+    if (!(area > 0)) continue;
+    // A small step in front of the face: its own part's winding there is about 0.
+    levels.push_back(closed((p + q + r) / 3.0 + (1e-3 * std::sqrt(area) / area) * n));
+  }
+  if (levels.empty()) return 0;
+  std::nth_element(levels.begin(), levels.begin() + std::ptrdiff_t(levels.size() / 2), levels.end());
+  return int(std::lround(levels[levels.size() / 2]));
+}
+
 }  // namespace
 
 SurfaceMesh orientSurface(const SurfaceMesh& mesh, const OrientOptions& options, const Progress* progress,
@@ -62,7 +87,7 @@ SurfaceMesh orientSurface(const SurfaceMesh& mesh, const OrientOptions& options,
   for (std::size_t e = 0; e < edges.edgeCount(); ++e)
     if (edges.uses(e) == 1) open[part[edges.sides[edges.begin[e]].face]] = 1;
 
-  std::vector<char> turn(count, 0);
+  std::vector<char> turn(count, 0), undecided(count, 0);
   for (std::int32_t p = 0; p < count; ++p) {
     if (progress) {
       progress->throwIfCancelled();
@@ -71,11 +96,38 @@ SurfaceMesh orientSurface(const SurfaceMesh& mesh, const OrientOptions& options,
     const bool byVolume = options.test == OrientTest::Volume || (options.test == OrientTest::Auto && !open[p]);
     const double facing = byVolume ? signedVolume(arrays, faces[p]) : windingVote(arrays, faces[p]);
     rep.openParts += open[p];
-    if (facing == 0) ++rep.undecided;
-    turn[p] = options.inward ? facing > 0 : facing < 0;
-    rep.partsTurned += turn[p];
+    undecided[p] = facing == 0;
+    rep.undecided += undecided[p];
+    turn[p] = facing < 0;
   }
   rep.parts = std::size_t(count);
+  // A closed part inside an odd number of others bounds a cavity of the solid they enclose: it
+  // faces into the cavity, so that the surface bounds a volume (a part inside the cavity faces
+  // out again).
+  if (options.cavities) {
+    std::vector<Triangle> closedFaces;
+    for (std::int32_t p = 0; p < count; ++p)
+      if (!open[p])
+        for (std::uint32_t f : faces[p]) {
+          Triangle t = arrays.triangles[f];
+          if (turn[p]) std::swap(t[1], t[2]);
+          closedFaces.push_back(t);
+        }
+    std::int32_t closedParts = 0;
+    for (std::int32_t p = 0; p < count; ++p) closedParts += !open[p];
+    if (closedParts > 1) {
+      const FastWindingNumber closed(arrays.points, closedFaces);
+      for (std::int32_t p = 0; p < count; ++p)
+        if (!open[p] && !undecided[p] && enclosingParts(arrays, closed, faces[p], turn[p]) % 2 != 0) {
+          turn[p] = !turn[p];
+          ++rep.cavities;
+        }
+    }
+  }
+  for (std::int32_t p = 0; p < count; ++p) {
+    if (options.inward && !undecided[p]) turn[p] = !turn[p];
+    rep.partsTurned += turn[p];
+  }
 
   OpenMesh::FPropHandleT<bool> flipped;
   const bool recorded = mesh.get_property_handle(flipped, SurfaceMesh::kFlippedProperty);
