@@ -1,9 +1,10 @@
 // The three meshing steps at scale, phase by phase:
 //   surface.remesh of a contour-tiled surface of about a million triangles at 256 cells;
 //   tet.generate: lattice and cutting throughput (tets per second) and peak memory per tet;
-//   tet.smooth: ODT vertex relocations per second, on one thread and on all.
+//   tet.smooth: ODT vertex relocations per second, on one thread and on all, then the whole
+//   stage with improve=true, phase by phase.
 // Run from a Release build: build/bin/bimesh_bench_meshing [triangles]
-//   or build/bin/bimesh_bench_meshing TETS.vtu  (the ODT sweeps alone, on a given tet mesh)
+//   or build/bin/bimesh_bench_meshing TETS.vtu  (tet.smooth alone, on a given tet mesh)
 
 #include "support/TiledSurfaces.h"
 
@@ -18,6 +19,7 @@
 #include <malloc.h>
 
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -93,6 +95,18 @@ void benchOdt(const TetMesh& mesh) {
                 r.metrics.number("odt.relocations_tried"), r.metrics.number("seconds.setup"),
                 r.metrics.number("before.tets.min_dihedral"), r.metrics.number("after.tets.min_dihedral"));
   }
+  // The whole stage as users run it: sweeps, then the improvement of the worst tets and the bulk.
+  std::printf("tet.smooth: improve=true, all threads\n");
+  TetSmoothOptions so;
+  so.improve = true;
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::clock_t cpu0 = std::clock();
+  const TetSmoothResult r = smoothTets(mesh, so, Progress(sink));
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  printSeconds(r.metrics);
+  std::printf("    %-24s %8.2f s   (processor %.2f s; %zu tets, dihedrals %.1f-%.1f°, 1st percentile %.1f°)\n", "total",
+              seconds, double(std::clock() - cpu0) / CLOCKS_PER_SEC, r.mesh.tets.size(), r.metrics.number("after.tets.min_dihedral"),
+              r.metrics.number("after.tets.max_dihedral"), r.metrics.number("after.tets.p01_dihedral"));
 }
 
 }  // namespace
