@@ -140,6 +140,7 @@ public:
       out.warn(std::to_string(atoms.defaultRadii) + " atoms have an element without a Bondi radius and got " +
                std::to_string(kDefaultAtomRadius).substr(0, 4) + " Å");
     for (std::string& line : r.log) out.info(std::move(line));
+    for (std::string& line : r.warnings) out.warn(std::move(line));
     out.add("surface", Data(std::make_shared<const SurfaceMesh>(std::move(r.mesh))));
     return out;
   }

@@ -315,11 +315,15 @@ TEST(MolecularSurface, AccessibleSurfacesOfProteinsDoNotCutThemselves) {
     auto molecule = readFile(data / "molecule" / name).data.get<Molecule>();
     ASSERT_TRUE(molecule);
     const SelectedAtoms atoms = selectAtoms(*molecule, {});
-    const SurfaceMesh mesh = surface(atoms.spheres, MolecularSurfaceKind::SolventAccessible, 0.5).mesh;
+    const MolecularSurfaceResult result = surface(atoms.spheres, MolecularSurfaceKind::SolventAccessible, 0.5);
+    const SurfaceMesh& mesh = result.mesh;
     const SurfaceQuality q = check(mesh);
     const TriangleArrays arrays = toArrays(mesh, false);
     std::size_t apart = 0;  // pairs that share no corner
     const auto pairs = findSelfIntersections(arrays.points, arrays.triangles);
+    // The stage counts them too, and warns of any (on 1afs_amber.pqr's SAS: 8).
+    EXPECT_EQ(result.metrics.number("surface.self_intersections"), double(pairs.size()));
+    EXPECT_EQ(result.warnings.size(), pairs.empty() ? 0u : 1u);
     for (const auto& [i, j] : pairs) {
       const Triangle& a = arrays.triangles[std::size_t(i)];
       const Triangle& b = arrays.triangles[std::size_t(j)];

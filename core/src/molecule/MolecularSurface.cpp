@@ -6,6 +6,7 @@
 #include "util/UnionFind.h"
 
 #include <bimesh/core/Error.h>
+#include <bimesh/geometry/SelfIntersection.h>
 #include <bimesh/geometry/TriangleBvh.h>
 #include <bimesh/quality/Quality.h>
 #include <bimesh/remesh/MarchingCubes.h>
@@ -462,6 +463,14 @@ MolecularSurfaceResult molecularSurface(const std::vector<Sphere>& atoms, const 
                        " non-manifold edges)");
   if (q.volume <= 0) throw StageFailure("internal error: the molecular surface is oriented inward");
   addSurfaceMetrics(metrics, q, false);
+  // Where creases of an accessible surface meet in a crevice finer than the grid, a face can
+  // end up through another: say so rather than hand on a surface that cuts itself.
+  const std::size_t crossing = findSelfIntersections(out.points, out.triangles).size();
+  metrics.set("surface.self_intersections", crossing);
+  if (crossing)
+    result.warnings.push_back(std::to_string(crossing) +
+                              " pairs of faces cross, in crevices finer than the grid: surface.repair lists them, "
+                              "surface.remesh rebuilds the surface without crossings");
   char line[200];
   std::snprintf(line, sizeof line, "%s surface of %zu atoms: %zu triangles, area %.2f Å², volume %.2f Å³", nameOf(kind),
                 atoms.size(), q.triangles, q.area, q.volume);

@@ -37,6 +37,7 @@ struct MolecularSurfaceResult {
   SurfaceMesh mesh;
   Metrics metrics;
   std::vector<std::string> log;
+  std::vector<std::string> warnings;  // what the user should know about the surface
 };
 
 // Throws InputError when there are no atoms or a radius is not a positive number, ParamError
