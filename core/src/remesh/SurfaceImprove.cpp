@@ -902,9 +902,22 @@ bool relocate(SurfaceMesh& m, VH v, const Score& score, const Shape& shape, cons
   Vec3 best = p;
   double bestScore = worst(p);
   const double start = bestScore;
+  // A fan folded over a fin (a face turned 84+ deg from the vertex normal) fails fanStaysValid
+  // wherever v goes. In a tight place, where the guard checks each move exactly, v may still go
+  // where no fan face turns by more than 45 deg.
+  const bool folded = guard.tight(p) && !fanStaysValid(m, v, p, normal);
+  std::vector<Vec3> faceNormals;
+  if (folded)
+    for (std::size_t i = 0; i < n; ++i) faceNormals.push_back(unitTriangleNormal(p, m.position(r[i]), m.position(r[(i + 1) % n])));
+  auto facesKeepTurn = [&](const Vec3& q) {
+    for (std::size_t i = 0; i < n; ++i)
+      if (unitTriangleNormal(q, m.position(r[i]), m.position(r[(i + 1) % n])).dot(faceNormals[i]) < std::cos(45.0 / kDeg))
+        return false;
+    return true;
+  };
   auto consider = [&](Vec3 q) {
     q = shape.project(q, normal);
-    if (!fanStaysValid(m, v, q, normal)) return false;
+    if (!fanStaysValid(m, v, q, normal) && !(folded && facesKeepTurn(q))) return false;
     const double s = worst(q);
     if (s > bestScore + 1e-12) {
       best = q;
