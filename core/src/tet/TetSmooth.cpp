@@ -311,7 +311,12 @@ Boundary findBoundary(const TetMesh& m, double featureAngle) {
   Boundary b;
   b.original = m.points;
   const auto nb = tetNeighbors(m);
+  // The sets are only looked up: reserved, they are filled without rehashing.
   std::unordered_map<std::uint64_t, std::int32_t> givenMarkers;
+  givenMarkers.reserve(m.faces.size());
+  b.faceSet.reserve(m.faces.size());
+  b.faceIndex.reserve(m.faces.size());
+  b.edgeSet.reserve(3 * m.faces.size() / 2);
   for (std::size_t f = 0; f < m.faces.size(); ++f) givenMarkers[faceKey(m.faces[f][0], m.faces[f][1], m.faces[f][2])] = m.faceMarkers[f];
   for (std::size_t t = 0; t < m.tets.size(); ++t)
     for (int i = 0; i < 4; ++i) {
@@ -371,8 +376,8 @@ Boundary findBoundary(const TetMesh& m, double featureAngle) {
         b.maxSlide[v] = b.maxSlide[v] == 0.0 ? 0.35 * len : std::min(b.maxSlide[v], 0.35 * len);
     }
   b.patches.resize(m.points.size());
-  for (std::size_t v = 0; v < m.points.size(); ++v) {
-    if (b.kind[v] != VertexKind::Surface) continue;
+  tbb::parallel_for(std::size_t(0), m.points.size(), [&](std::size_t v) {
+    if (b.kind[v] != VertexKind::Surface) return;
     Boundary::Patch& p = b.patches[v];
     std::vector<std::int32_t> ring;
     Vec3 n = Vec3::Zero();
@@ -382,7 +387,7 @@ Boundary findBoundary(const TetMesh& m, double featureAngle) {
       for (auto u : t)
         if (std::size_t(u) != v && std::find(ring.begin(), ring.end(), u) == ring.end()) ring.push_back(u);
     }
-    if (ring.size() < 5 || n.norm() == 0) continue;
+    if (ring.size() < 5 || n.norm() == 0) return;
     p.origin = m.points[v];
     p.n = n.normalized();
     p.u = p.n.unitOrthogonal();
@@ -397,10 +402,10 @@ Boundary findBoundary(const TetMesh& m, double featureAngle) {
       z[k] = d.dot(p.n);
     }
     const Eigen::VectorXd c = A.colPivHouseholderQr().solve(z);
-    if (!c.allFinite()) continue;
+    if (!c.allFinite()) return;
     for (int k = 0; k < 5; ++k) p.c[k] = c[k];
     p.valid = true;
-  }
+  });
   return b;
 }
 
