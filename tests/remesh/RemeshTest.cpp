@@ -172,8 +172,9 @@ TEST(Remesh, MyocardialMembranesGetAResolutionThatKeepsTheirWalls) {
 // The myocardial membranes at the default resolution: thin walls and gaps everywhere, where the
 // isotropic remeshing's splits, flips and moves made 6 pairs of faces cross before it checked
 // them against the faces nearby. The improvement must not change the grid's topology either (the
-// grid itself does: genus 62 instead of 11, see above). One triangle on a sharp fin stays at
-// 15.3°: no flip, move, collapse or split mends it yet.
+// grid itself does: genus 62 instead of 11, see above). One triangle on a sharp fin stayed at
+// 15.3°: its short edge closes a handle (no collapse), each flip bends the surface 29°+, and each
+// corner's fan is folded over the fin, so no move passed the fan test until folded fans could move.
 TEST(Remesh, MyocardialMembranesStayFreeOfSelfIntersections) {
   const auto data = test::sharedData();
   if (data.empty()) GTEST_SKIP() << "shared/data is not present";
@@ -187,13 +188,7 @@ TEST(Remesh, MyocardialMembranesStayFreeOfSelfIntersections) {
   EXPECT_GT(q.volume, 0.0);
   EXPECT_EQ(findSelfIntersections(out.points, out.triangles, 10).size(), 0u);
   EXPECT_LE(q.maxAngle, 120.0);
-  EXPECT_GE(q.minAngle, 15.0);
-  std::size_t below = 0;
-  for (const Triangle& t : out.triangles) {
-    const auto a = triangleAngles(out.points[t[0]], out.points[t[1]], out.points[t[2]]);
-    below += std::min({a[0], a[1], a[2]}) < 25.0;
-  }
-  EXPECT_LE(below, 1u);
+  EXPECT_GE(q.minAngle, 25.0);
   EXPECT_LE(r.metrics.number("hausdorff_cells"), 1.0);
   EXPECT_NEAR(r.metrics.number("volume_ratio"), 1.0, 0.01);
   RemeshOptions gridOnly;
