@@ -274,6 +274,11 @@ TEST(Remesh, DendriteD001StaysWithinACellWhereTheGridResolvesIt) {
   EXPECT_GT(resolved.inputToOutput, 0.5 * cell) << "the measure should leave out only the thin parts";
   EXPECT_GT(resolved.unresolvedBeyondCell, 100u) << "the flange's samples";
   EXPECT_LE(r.metrics.number("hausdorff_input_to_output_resolved"), cell);
+  // Flat faces between vertices on this thin, curved shape cut inside it (1.3 % of the volume
+  // before the faces' centres were fitted back onto the input).
+  const SurfaceQuality original = analyzeSurface(input.points, input.triangles);
+  ASSERT_TRUE(original.closed);
+  EXPECT_NEAR(q.volume / original.volume, 1.0, 0.01);
 }
 
 class RemeshSharedData : public ::testing::TestWithParam<std::tuple<const char*, std::int64_t>> {};

@@ -1,4 +1,5 @@
 #include <bimesh/core/Error.h>
+#include <bimesh/geometry/SelfIntersection.h>
 #include <bimesh/geometry/SurfaceDistance.h>
 #include <bimesh/geometry/TriangleBvh.h>
 #include <bimesh/geometry/WindingNumber.h>
@@ -169,6 +170,130 @@ TriangleArrays dropSmallParts(const TriangleArrays& a, double cell, bool keepLar
     dropped += !keep[c];
   }
   return selectParts(a, part, [&](std::int32_t c) { return keep[c] != 0; });
+}
+
+// The remeshed vertices lie on the reference, so its faces cut inside wherever the shape bulges
+// (by edge^2 / 8R: 1.3% of the volume of the dendrite d001 at 128 cells). Each pass moves every
+// vertex along its normal by the offset of its faces' centres from the input (within `reach`,
+// area-weighted, then averaged over its neighbours), where no face turns by more than 10 degrees
+// and the angles stay within the bounds or get no worse. What a later move left outside that, and
+// faces that came to cross another face, are put back as they were.
+void fitFaceCentres(TriangleArrays& s, const TriangleBvh& input, double reach, double minAngle, double maxAngle,
+                    int passes) {
+  auto& P = s.points;
+  const auto& T = s.triangles;
+  std::vector<std::vector<std::int32_t>> facesOf(P.size());
+  for (std::size_t f = 0; f < T.size(); ++f)
+    for (int k = 0; k < 3; ++k) facesOf[T[f][k]].push_back(std::int32_t(f));
+  // Corners of face f, with vertex `moved` at `at`.
+  auto corners = [&](std::int32_t f, std::int32_t moved, const Vec3& at) {
+    std::array<Vec3, 3> c;
+    for (int k = 0; k < 3; ++k) c[k] = T[f][k] == moved ? at : P[T[f][k]];
+    return c;
+  };
+  auto angleRange = [](const std::array<Vec3, 3>& c) {
+    double lo = 180, hi = 0;
+    for (int k = 0; k < 3; ++k) {
+      const Vec3 u = c[(k + 1) % 3] - c[k], v = c[(k + 2) % 3] - c[k];
+      const double a = std::atan2(u.cross(v).norm(), u.dot(v)) * 180.0 / M_PI;
+      lo = std::min(lo, a);
+      hi = std::max(hi, a);
+    }
+    return std::pair{lo, hi};
+  };
+  auto normalOf = [](const std::array<Vec3, 3>& c) { return Vec3((c[1] - c[0]).cross(c[2] - c[0])); };
+  auto withinBounds = [&](std::int32_t f, std::int32_t moved, const Vec3& at, const std::array<Vec3, 3>& before) {
+    const std::array<Vec3, 3> after = corners(f, moved, at);
+    const auto [lo0, hi0] = angleRange(before);
+    const auto [lo, hi] = angleRange(after);
+    const Vec3 a = normalOf(before), b = normalOf(after);
+    return a.dot(b) >= std::cos(10.0 / 180.0 * M_PI) * a.norm() * b.norm() && lo >= std::min(lo0, minAngle) &&
+           hi <= std::max(hi0, maxAngle);
+  };
+  const std::vector<Vec3> original = P;
+  for (int pass = 0; pass < passes; ++pass) {
+    std::vector<double> offset(T.size(), 0.0), area(T.size(), 0.0);
+    tbb::parallel_for(std::size_t(0), T.size(), [&](std::size_t f) {
+      const Vec3 n = normalOf(corners(std::int32_t(f), -1, Vec3::Zero()));
+      const Vec3 c = (P[T[f][0]] + P[T[f][1]] + P[T[f][2]]) / 3.0;
+      const TriangleBvh::ClosestHit hit = input.closest(c, reach * reach);
+      if (hit.triangle < 0 || n.isZero()) return;
+      area[f] = 0.5 * n.norm();
+      offset[f] = (hit.point - c).dot(n.normalized());
+    });
+    // Per vertex, then averaged over the neighbours six times: the bulge's offset is smooth, the
+    // input's tiling ridges are not, and the result should take back neither them nor bumps
+    // (with two rounds, tet.generate's surface of the remeshed tiled tube fell to 24°/124°).
+    std::vector<double> move(P.size(), 0.0);
+    std::vector<char> reached(P.size(), 0);
+    for (std::size_t v = 0; v < P.size(); ++v) {
+      double sum = 0, weight = 0;
+      for (std::int32_t f : facesOf[v]) {
+        sum += area[f] * offset[f];
+        weight += area[f];
+      }
+      if (weight > 0) {
+        move[v] = sum / weight;
+        reached[v] = 1;
+      }
+    }
+    for (int round = 0; round < 6; ++round) {
+      std::vector<double> averaged(P.size(), 0.0);
+      tbb::parallel_for(std::size_t(0), P.size(), [&](std::size_t v) {
+        double sum = 0, weight = 0;
+        for (std::int32_t f : facesOf[v])
+          for (std::int32_t w : T[f])
+            if (reached[w]) {
+              sum += move[w];
+              weight += 1;
+            }
+        averaged[v] = weight > 0 ? sum / weight : 0.0;
+      });
+      move.swap(averaged);
+    }
+    for (std::size_t v = 0; v < P.size(); ++v) {
+      Vec3 n = Vec3::Zero();
+      for (std::int32_t f : facesOf[v]) n += normalOf(corners(f, -1, Vec3::Zero()));
+      if (!reached[v] || n.isZero()) continue;
+      const Vec3 q = P[v] + move[v] * n.normalized();
+      bool ok = true;
+      for (std::int32_t f : facesOf[v]) ok = ok && withinBounds(f, std::int32_t(v), q, corners(f, -1, Vec3::Zero()));
+      if (ok) P[v] = q;
+    }
+  }
+  // Put back the corners of faces that the moves together left outside the bounds (as against
+  // the face before the fit) until none is, then the corners of new crossing pairs and their
+  // neighbours; again until nothing crosses.
+  auto undoOutsideBounds = [&]() {
+    for (int round = 0; round < 100; ++round) {
+      std::vector<std::int32_t> undo;
+      for (std::size_t f = 0; f < T.size(); ++f) {
+        const std::array<Vec3, 3> before{original[T[f][0]], original[T[f][1]], original[T[f][2]]};
+        if (!withinBounds(std::int32_t(f), -1, Vec3::Zero(), before)) undo.insert(undo.end(), T[f].begin(), T[f].end());
+      }
+      if (undo.empty()) return true;
+      for (std::int32_t v : undo) P[v] = original[v];
+    }
+    return false;
+  };
+  for (int round = 0; round < 8; ++round) {
+    if (!undoOutsideBounds()) break;
+    // A crossing between faces that did not move was there before.
+    auto moved = [&](std::int32_t f) {
+      return P[T[f][0]] != original[T[f][0]] || P[T[f][1]] != original[T[f][1]] || P[T[f][2]] != original[T[f][2]];
+    };
+    bool crossing = false;
+    for (const auto& pair : findSelfIntersections(P, T)) {
+      if (!moved(pair.first) && !moved(pair.second)) continue;
+      crossing = true;
+      for (std::int32_t f : {pair.first, pair.second})
+        for (std::int32_t c : T[f])
+          for (std::int32_t g : facesOf[c])
+            for (std::int32_t w : T[g]) P[w] = original[w];
+    }
+    if (!crossing) return;
+  }
+  P = original;  // did not settle
 }
 
 }  // namespace
@@ -369,6 +494,15 @@ RemeshResult remeshSurface(const SurfaceMesh& input, const RemeshOptions& o, con
     for (Triangle& t : out.triangles) std::swap(t[1], t[2]);
     mesh = buildSurfaceMesh(out);
     q = analyzeSurface(out.points, out.triangles);
+  }
+  if (o.improve) {
+    progress.report(0.95, "faces onto the input");
+    // A tenth of a cell: the bulge of a cell-long edge on a radius down to 1.25 cells. Farther
+    // input is a feature the fit above reached, or a flap inside (2jho: 1.03 cells at 0.25).
+    fitFaceCentres(out, inputBvh, 0.1 * h, o.minAngle, o.maxAngle, 1);
+    mesh = buildSurfaceMesh(out);
+    q = analyzeSurface(out.points, out.triangles);
+    timer.lap("face_fit");
   }
   addSurfaceMetrics(metrics, q, true);
   if (o.measure) {
