@@ -466,12 +466,6 @@ SurfaceMesh loopKeepingBorder(const SurfaceMesh& patch, int fade) {
   return result;
 }
 
-double meanEdgeLength(const SurfaceMesh& m) {
-  double sum = 0;
-  for (EH e : m.edges()) sum += m.calc_edge_length(e);
-  return m.n_edges() ? sum / double(m.n_edges()) : 0.0;
-}
-
 // Loop subdivision of a region: subdivided with its border kept (see loopKeepingBorder), then
 // graded into the border by isotropic remeshing on the subdivided surface.
 SurfaceMesh loopRegion(const SurfaceMesh& mesh, const std::vector<char>& region, int levels, const RemeshBounds& b,

@@ -160,17 +160,6 @@ double fanMinAngle(const SurfaceMesh& m, VH v, const Vec3& q) {
   return lo;
 }
 
-double meanEdgeLength(const SurfaceMesh& m) {
-  double sum = 0;
-  std::size_t n = 0;
-  for (EH e : m.edges()) {
-    const HH h = m.halfedge_handle(e, 0);
-    sum += (m.position(m.to_vertex_handle(h)) - m.position(m.from_vertex_handle(h))).norm();
-    ++n;
-  }
-  return n ? sum / double(n) : 0.0;
-}
-
 // Whether triangles a and b clearly meet in their shared corners at most: the corners of one that
 // the other lacks lie on one side of the other's plane, by more than rounding could move them.
 // False when unsure; the exact test then decides (it costs a dozen predicates).
@@ -277,8 +266,7 @@ public:
   }
   // The same with `before` from the replaced faces as they are (for changes not made yet).
   bool worsens(const SurfaceMesh& m, const std::vector<Corners>& after, const std::vector<FH>& replaced) const {
-    if (flags_.empty() || crossings(m, after, replaced, 1) == 0) return false;
-    return worsens(m, cornersOf(m, replaced), after, replaced);
+    return !flags_.empty() && worsens(m, cornersOf(m, replaced), after, replaced);
   }
   static std::vector<Corners> cornersOf(const SurfaceMesh& m, const std::vector<FH>& faces) {
     std::vector<Corners> corners;
@@ -706,6 +694,17 @@ VH splitEdge(SurfaceMesh& m, EH e, const Shape& shape, Creases& creases, Crossin
 
 }  // namespace
 
+double meanEdgeLength(const SurfaceMesh& m) {
+  double sum = 0;
+  std::size_t n = 0;  // edges() skips deleted edges, n_edges() counts them
+  for (EH e : m.edges()) {
+    const HH h = m.halfedge_handle(e, 0);
+    sum += (m.position(m.to_vertex_handle(h)) - m.position(m.from_vertex_handle(h))).norm();
+    ++n;
+  }
+  return n ? sum / double(n) : 0.0;
+}
+
 std::size_t improveByFlips(SurfaceMesh& mesh, double maxDihedralChange, bool avoidCrossings) {
   std::size_t flips = 0;
   const MinAngleScore score;
@@ -936,15 +935,10 @@ bool relocate(SurfaceMesh& m, VH v, const Score& score, const Shape& shape, cons
     }
   }
   if (bestScore <= start + 1e-9) return false;
-  std::vector<FH> fan;
-  for (FH f : m.vf_range(v)) fan.push_back(f);
-  const auto before = CrossingGuard::cornersOf(m, fan);
-  m.set_point(v, SurfaceMesh::toPoint(best));
   if (guard.tight(p) || guard.tight(best)) {
-    if (guard.worsens(m, before, CrossingGuard::cornersOf(m, fan), fan)) {
-      m.set_point(v, SurfaceMesh::toPoint(p));
-      return false;
-    }
+    if (!moveIfClear(m, v, best, guard)) return false;
+  } else {
+    m.set_point(v, SurfaceMesh::toPoint(best));
   }
   guard.updateAround(m, v);
   return true;

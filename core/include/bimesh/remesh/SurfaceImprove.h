@@ -104,6 +104,9 @@ struct FitReport {
 FitReport fitToPoints(SurfaceMesh& mesh, const std::vector<Vec3>& points, const TriangleBvh& input, double tolerance,
                       const AngleRepairOptions& bounds, const Progress* progress = nullptr);
 
+// The mean length of the mesh's edges (0 without edges).
+double meanEdgeLength(const SurfaceMesh& mesh);
+
 // Flips edges that raise the smaller of the two triangles' minimum angles, where the two
 // triangles are nearly coplanar (so the shape does not change). Returns the number of flips.
 // avoidCrossings: as in IsotropicOptions.
