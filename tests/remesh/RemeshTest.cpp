@@ -22,23 +22,38 @@ struct Expect {
   bool checkVolume = true;
 };
 
-void checkRemesh(const TriangleArrays& input, const RemeshOptions& options, const Expect& expect, const std::string& name) {
-  const SurfaceMesh in = buildSurfaceMesh(input);
+// A remeshed surface, with what every result must be checked: closed, manifold, outward, angles
+// within [25°, 120°], no crossing faces.
+struct Remeshed {
+  RemeshResult result;
+  TriangleArrays out;
+  SurfaceQuality q;
+};
+
+Remeshed remeshAndCheck(const SurfaceMesh& in, const RemeshOptions& options) {
   ProgressSink sink;
-  const RemeshResult r = remeshSurface(in, options, Progress(sink));
-  const TriangleArrays out = toArrays(r.mesh);
-  const SurfaceQuality q = analyzeSurface(out.points, out.triangles);
+  Remeshed r{remeshSurface(in, options, Progress(sink)), {}, {}};
+  r.out = toArrays(r.result.mesh);
+  r.q = analyzeSurface(r.out.points, r.out.triangles);
+  EXPECT_TRUE(r.q.closed);
+  EXPECT_TRUE(r.q.manifold);
+  EXPECT_TRUE(r.q.consistentlyOriented);
+  EXPECT_GT(r.q.volume, 0.0) << "oriented inward";
+  EXPECT_GE(r.q.minAngle, 25.0);
+  EXPECT_LE(r.q.maxAngle, 120.0);
+  EXPECT_EQ(findSelfIntersections(r.out.points, r.out.triangles, 10).size(), 0u);
+  return r;
+}
+
+void checkRemesh(const TriangleArrays& input, const RemeshOptions& options, const Expect& expect, const std::string& name) {
   SCOPED_TRACE(name);
-  EXPECT_TRUE(q.closed);
-  EXPECT_TRUE(q.manifold);
-  EXPECT_TRUE(q.consistentlyOriented);
-  EXPECT_GT(q.volume, 0.0) << "oriented inward";
-  EXPECT_GE(q.minAngle, 25.0);
-  EXPECT_LE(q.maxAngle, 120.0);
+  const Remeshed remeshed = remeshAndCheck(buildSurfaceMesh(input), options);
+  const RemeshResult& r = remeshed.result;
+  const TriangleArrays& out = remeshed.out;
+  const SurfaceQuality& q = remeshed.q;
   EXPECT_EQ(q.components, expect.components);
   ASSERT_TRUE(q.genus);
   EXPECT_EQ(*q.genus, expect.genus);
-  EXPECT_EQ(findSelfIntersections(out.points, out.triangles, 10).size(), 0u);
   const double cell = r.metrics.number("grid.cell");
   ASSERT_GT(cell, 0);
   // Measured as meshcheck does: samples plus every vertex, both ways.
@@ -180,20 +195,15 @@ TEST(Remesh, MyocardialMembranesStayFreeOfSelfIntersections) {
   if (data.empty()) GTEST_SKIP() << "shared/data is not present";
   const ReadResult read = readFile(data / "surface-bio/gamer_complex-myocardial-surfacemesh.off");
   const SurfaceMesh& in = *read.data.get<SurfaceMesh>();
-  ProgressSink sink;
-  const RemeshResult r = remeshSurface(in, RemeshOptions{}, Progress(sink));
-  const TriangleArrays out = toArrays(r.mesh);
-  const SurfaceQuality q = analyzeSurface(out.points, out.triangles);
-  EXPECT_TRUE(q.closed && q.manifold && q.consistentlyOriented);
-  EXPECT_GT(q.volume, 0.0);
-  EXPECT_EQ(findSelfIntersections(out.points, out.triangles, 10).size(), 0u);
-  EXPECT_LE(q.maxAngle, 120.0);
-  EXPECT_GE(q.minAngle, 25.0);
+  const Remeshed remeshed = remeshAndCheck(in, RemeshOptions{});
+  const RemeshResult& r = remeshed.result;
+  const SurfaceQuality& q = remeshed.q;
   EXPECT_LE(r.metrics.number("hausdorff_cells"), 1.0);
   EXPECT_NEAR(r.metrics.number("volume_ratio"), 1.0, 0.01);
   RemeshOptions gridOnly;
   gridOnly.improve = false;
   gridOnly.measure = false;
+  ProgressSink sink;
   const RemeshResult g = remeshSurface(in, gridOnly, Progress(sink));
   const SurfaceQuality qg = analyzeSurface(g.mesh);
   ASSERT_TRUE(q.genus && qg.genus);
@@ -256,15 +266,10 @@ TEST(Remesh, DendriteD001StaysWithinACellWhereTheGridResolvesIt) {
   const ReadResult read = readFile(data / "surface-bio/mesh_tools_d001_dendrite_volrover.obj");
   const SurfaceMesh& in = *read.data.get<SurfaceMesh>();
   const TriangleArrays input = toArrays(in, false);
-  ProgressSink sink;
-  const RemeshResult r = remeshSurface(in, RemeshOptions{}, Progress(sink));
-  const TriangleArrays out = toArrays(r.mesh);
-  const SurfaceQuality q = analyzeSurface(out.points, out.triangles);
-  EXPECT_TRUE(q.closed && q.manifold && q.consistentlyOriented);
-  EXPECT_GT(q.volume, 0.0);
-  EXPECT_GE(q.minAngle, 25.0);
-  EXPECT_LE(q.maxAngle, 120.0);
-  EXPECT_EQ(findSelfIntersections(out.points, out.triangles, 10).size(), 0u);
+  const Remeshed remeshed = remeshAndCheck(in, RemeshOptions{});
+  const RemeshResult& r = remeshed.result;
+  const TriangleArrays& out = remeshed.out;
+  const SurfaceQuality& q = remeshed.q;
   const double cell = r.metrics.number("grid.cell");
   ASSERT_GT(cell, 0);
   const SurfaceDistanceResult d = surfaceDistance(out, input, 100000, 12345);
