@@ -12,6 +12,7 @@
 #include <bimesh/remesh/MarchingCubes.h>
 #include <bimesh/remesh/SurfaceImprove.h>
 
+#include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
@@ -182,8 +183,10 @@ std::size_t projectOntoSurface(SurfaceMesh& mesh, Project&& project, double minA
   std::vector<SurfaceMesh::Point> before(mesh.n_vertices());
   for (auto v : mesh.vertices()) before[v.idx()] = mesh.point(v);
   std::vector<Vec3> target(mesh.n_vertices());
-  tbb::parallel_for(std::size_t(0), mesh.n_vertices(), [&](std::size_t n) {
-    target[n] = project(SurfaceMesh::toVec(before[n]));
+  // Neighbouring vertices mostly follow each other: each one's nearest sample is a hint for the next.
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, mesh.n_vertices(), 256), [&](const tbb::blocked_range<std::size_t>& range) {
+    std::int64_t hint = -1;
+    for (std::size_t n = range.begin(); n != range.end(); ++n) target[n] = project(SurfaceMesh::toVec(before[n]), hint);
   });
   struct Shape {
     Vec3 normal;
@@ -314,10 +317,11 @@ MolecularSurfaceResult molecularSurface(const std::vector<Sphere>& atoms, const 
   timer.lap("field");
   progress.throwIfCancelled();
 
-  // 2. Extraction: snapped marching cubes, vertices onto the exact surface.
-  std::function<Vec3(const Vec3&)> onSurface;
+  // 2. Extraction: snapped marching cubes, vertices onto the exact surface. `hint` is a sample
+  // of the accessible surface near the point (see SphereUnion::nearest), or -1.
+  std::function<Vec3(const Vec3&, std::int64_t& hint)> onSurface;
   if (kind == MolecularSurfaceKind::Gaussian) {
-    onSurface = [&](Vec3 p) {
+    onSurface = [&](Vec3 p, std::int64_t&) {
       for (int step = 0; step < 8; ++step) {  // Newton on log(density) = 0
         Vec3 g;
         const double rho = density->at(p, &g);
@@ -334,13 +338,12 @@ MolecularSurfaceResult molecularSurface(const std::vector<Sphere>& atoms, const 
       return p;
     };
   } else if (kind == MolecularSurfaceKind::SolventAccessible) {
-    onSurface = [&](const Vec3& p) {
-      const SphereUnion::Nearest n = accessible->nearest(p, 2 * h);
+    onSurface = [&](const Vec3& p, std::int64_t& hint) {
+      const SphereUnion::Nearest n = accessible->nearest(p, 2 * h, &hint);
       return n.found() ? n.point : p;
     };
   } else {
-    onSurface = [&](Vec3 p) {
-      std::int64_t hint = -1;
+    onSurface = [&](Vec3 p, std::int64_t& hint) {
       for (int step = 0; step < 3; ++step) {  // onto the probe sphere at the nearest probe position
         const SphereUnion::Nearest n = accessible->nearest(p, probe + 2 * h, &hint);
         if (!n.found()) break;
@@ -390,7 +393,10 @@ MolecularSurfaceResult molecularSurface(const std::vector<Sphere>& atoms, const 
     // that is exact at the vertices, so the final projection moves less and is undone less often.
     if (kind == MolecularSurfaceKind::Gaussian)
       tbb::parallel_for(std::size_t(0), reference.points.size(),
-                        [&](std::size_t n) { reference.points[n] = onSurface(reference.points[n]); });
+                        [&](std::size_t n) {
+                          std::int64_t unused = -1;
+                          reference.points[n] = onSurface(reference.points[n], unused);
+                        });
     const TriangleBvh referenceBvh(reference.points, reference.triangles);
     const ShapeConstraint shape{&referenceBvh, 0.5 * h, &reference};
     // Marching cubes' vertices are bunched at the cell edges: a few smoothing steps spread them out.

@@ -28,6 +28,7 @@ PointCells::PointCells(const std::vector<Vec3>& points, double cell) {
   const Vec3 size = box.size();
   // At most ~16 M cells, whatever the spread of the points.
   cell_ = std::max({cell, 1e-9, std::cbrt(std::max(1.0, size.prod()) / double(1 << 24))});
+  inverseCell_ = 1 / cell_;
   origin_ = box.min;
   for (int a = 0; a < 3; ++a) dims_[a] = int(std::floor(size[a] / cell_)) + 1;
   const std::size_t cells = std::size_t(dims_[0]) * dims_[1] * dims_[2];
@@ -173,6 +174,8 @@ void SphereUnion::buildArcs(const Progress* progress) {
       if (buried.empty()) {
         circle.from = 0;
         circle.to = kTwoPi;
+        circle.start = arcPoint(circle, circle.from);
+        circle.finish = arcPoint(circle, circle.to);
         arcsOf[i].push_back(circle);
         continue;
       }
@@ -204,14 +207,16 @@ void SphereUnion::buildArcs(const Progress* progress) {
         arc.from = before.to;
         arc.to = after.from + (m + 1 == merged.size() ? kTwoPi : 0);
         if (arc.to <= arc.from) continue;
+        arc.start = arcPoint(arc, arc.from);
+        arc.finish = arcPoint(arc, arc.to);
         arcsOf[i].push_back(arc);
         // Each point where three spheres meet ends arcs on three circles; keep it once.
         if (before.endSphere > int(j)) {
-          verticesOf[i].push_back(arcPoint(arc, arc.from));
+          verticesOf[i].push_back(arc.start);
           vertexSpheresOf[i].push_back({std::uint32_t(i), j, std::uint32_t(before.endSphere)});
         }
         if (after.startSphere > int(j)) {
-          verticesOf[i].push_back(arcPoint(arc, arc.to));
+          verticesOf[i].push_back(arc.finish);
           vertexSpheresOf[i].push_back({std::uint32_t(i), j, std::uint32_t(after.startSphere)});
         }
       }
@@ -284,6 +289,25 @@ void SphereUnion::buildSamples() {
     owners_.push_back({Patch::Vertex, std::uint32_t(v)});
   }
   sampleCells_ = PointCells(samples_, std::max(2 * spacing_, 0.25 * maxRadius_));
+  const std::size_t cells = sampleCells_.cellCount();
+  cellRuns_.assign(cells + 1, 0);
+  for (std::size_t c = 0; c < cells; ++c) {
+    cellRuns_[c] = std::uint32_t(runs_.size());
+    const std::uint32_t end = sampleCells_.cellStart(c + 1);
+    for (std::uint32_t begin = sampleCells_.cellStart(c); begin < end;) {
+      const Owner owner = owners_[sampleCells_.indexAt(begin)];
+      std::uint32_t stop = begin + 1;
+      while (stop < end && owners_[sampleCells_.indexAt(stop)] == owner) ++stop;
+      BoundingBox box;
+      for (std::uint32_t n = begin; n < stop; ++n) box.extend(sampleCells_.pointAt(n));
+      SampleRun run{box.center(), 0.0, begin, stop};
+      for (std::uint32_t n = begin; n < stop; ++n) run.radius = std::max(run.radius, (sampleCells_.pointAt(n) - run.centre).norm());
+      run.radius += 1e-9;  // so rounding never puts a sample outside
+      runs_.push_back(run);
+      begin = stop;
+    }
+  }
+  cellRuns_[cells] = std::uint32_t(runs_.size());
 }
 
 std::array<std::int32_t, 3> SphereUnion::spheresOf(Owner owner) const {
@@ -315,15 +339,14 @@ bool SphereUnion::patchDistance(const Vec3& p, Owner owner, double& distance, Ve
       const Vec3 planar = w - w.dot(arc.axis) * arc.axis;
       const double r = planar.norm();
       if (r < 1e-12) {
-        point = arcPoint(arc, arc.from);
+        point = arc.start;
       } else {
         double t = std::atan2(planar.dot(arc.e2), planar.dot(arc.e1));
         t -= kTwoPi * std::floor((t - arc.from) / kTwoPi);  // into [from, from + 2 pi)
         if (t <= arc.to) {
           point = arc.centre + (arc.radius / r) * planar;
         } else {
-          const Vec3 a0 = arcPoint(arc, arc.from), a1 = arcPoint(arc, arc.to);
-          point = (p - a0).squaredNorm() <= (p - a1).squaredNorm() ? a0 : a1;
+          point = (p - arc.start).squaredNorm() <= (p - arc.finish).squaredNorm() ? arc.start : arc.finish;
         }
       }
       distance = (p - point).norm();
@@ -356,17 +379,28 @@ SphereUnion::Nearest SphereUnion::nearest(const Vec3& p, double radius, std::int
     reach = std::min(reach, std::sqrt(hint2) + 2 * spacing_);
   }
   // The nearest sample, in a ball that grows until it holds one: the ball of `reach` would give
-  // the same one (on a tie, the last in cell order) after scanning more.
+  // the same one (on a tie, the last in cell order) after scanning more. A hint's sample is in
+  // the ball of its distance, so the search starts there.
   const double reach2 = reach * reach;
-  double nearest2 = reach2;
+  double nearest2 = reach2, nearest = reach;
   std::int64_t nearestSample = -1;
-  for (double r = std::min(reach, 2 * spacing_);; r = std::min(reach, 2 * r)) {
+  double r = std::min(reach, 2 * spacing_);
+  if (hint && *hint >= 0) r = std::max(r, std::min(reach, std::sqrt((samples_[std::size_t(*hint)] - p).squaredNorm())));
+  for (;; r = std::min(reach, 2 * r)) {
     const double r2 = std::min(r * r, reach2);
-    sampleCells_.forEachNear(p, r, [&](std::uint32_t k, const Vec3& sample) {
-      const double d2 = (sample - p).squaredNorm();
-      if (d2 <= r2 && d2 <= nearest2) {
-        nearest2 = d2;
-        nearestSample = k;
+    sampleCells_.forEachRowNear(p, r, [&](std::size_t firstCell, std::size_t endCell) {
+      for (std::uint32_t u = cellRuns_[firstCell]; u < cellRuns_[endCell]; ++u) {
+        const SampleRun& run = runs_[u];
+        const double within = run.radius + std::min(r, nearest);
+        if ((run.centre - p).squaredNorm() > within * within) continue;
+        for (std::uint32_t n = run.begin; n < run.end; ++n) {
+          const double d2 = (sampleCells_.pointAt(n) - p).squaredNorm();
+          if (d2 <= r2 && d2 <= nearest2) {
+            nearest2 = d2;
+            nearest = std::sqrt(d2);
+            nearestSample = sampleCells_.indexAt(n);
+          }
+        }
       }
     });
     if (nearestSample >= 0 || r >= reach) break;
@@ -375,11 +409,17 @@ SphereUnion::Nearest SphereUnion::nearest(const Vec3& p, double radius, std::int
   if (nearestSample < 0) return best;
   if (nearest2 < closeEnough * closeEnough) return boundAt(nearestSample, nearest2);  // enough for the caller
   const double candidate = std::sqrt(nearest2) + 2 * spacing_;
-  std::array<Owner, 24> seen;
+  // The patches already measured, as (kind, index) keys; a bit per key's hash says at once that
+  // most have not been.
+  std::array<std::uint64_t, 24> seen;
   std::size_t seenCount = 0;
+  std::uint64_t seenBits = 0;
   auto consider = [&](Owner o) {
-    if (std::find(seen.begin(), seen.begin() + seenCount, o) != seen.begin() + seenCount) return;
-    if (seenCount < seen.size()) seen[seenCount++] = o;
+    const std::uint64_t key = std::uint64_t(o.patch) << 32 | o.index;
+    const std::uint64_t bit = std::uint64_t(1) << ((key * 0x9E3779B97F4A7C15ull) >> 58);
+    if ((seenBits & bit) && std::find(seen.begin(), seen.begin() + seenCount, key) != seen.begin() + seenCount) return;
+    seenBits |= bit;
+    if (seenCount < seen.size()) seen[seenCount++] = key;
     double distance;
     Vec3 point;
     if (patchDistance(p, o, distance, point) && distance < best.distance && distance < radius) {
@@ -388,19 +428,24 @@ SphereUnion::Nearest SphereUnion::nearest(const Vec3& p, double radius, std::int
       best.spheres = spheresOf(o);
     }
   };
-  // The samples within `candidate` (and `reach`), in cell order. Those of one patch mostly
-  // follow each other: a repeat of the last patch is skipped at once.
-  Owner last{Patch::Sphere, std::numeric_limits<std::uint32_t>::max()};
-  sampleCells_.forEachNear(p, std::min(candidate, reach), [&](std::uint32_t k, const Vec3& sample) {
-    const double d2 = (sample - p).squaredNorm();
-    if (d2 > reach2 || d2 > candidate * candidate) return;
-    const Owner o = owners_[k];
-    if (o == last) return;
-    last = o;
-    consider(o);
-    // A sphere's exposed part may be too small to hold a sample of its own; its arcs have some.
-    if (o.patch == Patch::Arc)
-      for (std::uint32_t sphere : arcs_[o.index].spheres) consider({Patch::Sphere, sphere});
+  // The patches with a sample within `candidate` (and `reach`), in cell order: one sample of a
+  // run is enough.
+  const double limit = std::min(candidate, reach), limit2 = std::min(reach2, candidate * candidate);
+  sampleCells_.forEachRowNear(p, limit, [&](std::size_t firstCell, std::size_t endCell) {
+    for (std::uint32_t u = cellRuns_[firstCell]; u < cellRuns_[endCell]; ++u) {
+      const SampleRun& run = runs_[u];
+      const double within = run.radius + limit;
+      if ((run.centre - p).squaredNorm() > within * within) continue;
+      for (std::uint32_t n = run.begin; n < run.end; ++n) {
+        if ((sampleCells_.pointAt(n) - p).squaredNorm() > limit2) continue;
+        const Owner o = owners_[sampleCells_.indexAt(n)];
+        consider(o);
+        // A sphere's exposed part may be too small to hold a sample of its own; its arcs have some.
+        if (o.patch == Patch::Arc)
+          for (std::uint32_t sphere : arcs_[o.index].spheres) consider({Patch::Sphere, sphere});
+        break;
+      }
+    }
   });
   return best;
 }

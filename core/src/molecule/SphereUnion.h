@@ -8,6 +8,7 @@
 #include <bimesh/core/Progress.h>
 #include <bimesh/molecule/AtomRadii.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -23,26 +24,62 @@ public:
   PointCells() = default;
   PointCells(const std::vector<Vec3>& points, double cell);
 
-  // Calls f(index, point) for every point in the cells that a ball of `radius` around q touches.
+  // Calls f(firstCell, endCell) for each row of cells (numbered x fastest, so a row's cells are
+  // consecutive) holding the cells whose boxes a ball of `radius` around q may touch.
   template <class F>
-  void forEachNear(const Vec3& q, double radius, F&& f) const {
+  void forEachRowNear(const Vec3& q, double radius, F&& f) const {
     if (order_.empty()) return;
+    // A little wider than the ball, so rounding never drops a cell it touches.
+    const double r = radius * (1 + 1e-12) + 1e-9, r2 = r * r;
     std::array<int, 3> lo, hi;
     for (int a = 0; a < 3; ++a) {
-      lo[a] = std::max(0, int(std::floor((q[a] - radius - origin_[a]) / cell_)));
-      hi[a] = std::min(dims_[a] - 1, int(std::floor((q[a] + radius - origin_[a]) / cell_)));
+      lo[a] = std::max(0, int(std::floor((q[a] - r - origin_[a]) * inverseCell_)));
+      hi[a] = std::min(dims_[a] - 1, int(std::floor((q[a] + r - origin_[a]) * inverseCell_)));
       if (lo[a] > hi[a]) return;
     }
-    for (int k = lo[2]; k <= hi[2]; ++k)
+    // Without SSE4.1 (the baseline target), std::floor is a library call: this is the hot loop.
+    auto cellBelow = [](double x) {
+      const int i = int(x);
+      return x < double(i) ? i - 1 : i;
+    };
+    // The distance from q to a slab of cells along one axis (0 inside it).
+    auto gap = [&](int a, int c) {
+      const double low = origin_[a] + c * cell_, high = low + cell_;
+      return q[a] < low ? low - q[a] : q[a] > high ? q[a] - high : 0.0;
+    };
+    for (int k = lo[2]; k <= hi[2]; ++k) {
+      const double dz = gap(2, k), dz2 = dz * dz;
       for (int j = lo[1]; j <= hi[1]; ++j) {
+        const double dy = gap(1, j), across2 = r2 - dz2 - dy * dy;
+        if (across2 < 0) continue;
+        const double across = std::sqrt(across2);
+        const int i0 = std::max(lo[0], cellBelow((q[0] - across - origin_[0]) * inverseCell_));
+        const int i1 = std::min(hi[0], cellBelow((q[0] + across - origin_[0]) * inverseCell_));
+        if (i0 > i1) continue;
         const std::size_t row = (std::size_t(k) * dims_[1] + j) * dims_[0];
-        for (std::uint32_t n = start_[row + lo[0]]; n < start_[row + hi[0] + 1]; ++n) f(order_[n], sorted_[n]);
+        f(row + i0, row + i1 + 1);
       }
+    }
   }
+
+  // Calls f(index, point) for every point in the cells that a ball of `radius` around q may
+  // touch (callers test the distance themselves).
+  template <class F>
+  void forEachNear(const Vec3& q, double radius, F&& f) const {
+    forEachRowNear(q, radius, [&](std::size_t firstCell, std::size_t endCell) {
+      for (std::uint32_t n = start_[firstCell]; n < start_[endCell]; ++n) f(order_[n], sorted_[n]);
+    });
+  }
+
+  std::size_t cellCount() const { return start_.empty() ? 0 : start_.size() - 1; }
+  // The points of cell c are at positions [cellStart(c), cellStart(c + 1)) of the cell order.
+  std::uint32_t cellStart(std::size_t c) const { return start_[c]; }
+  std::uint32_t indexAt(std::uint32_t position) const { return order_[position]; }
+  const Vec3& pointAt(std::uint32_t position) const { return sorted_[position]; }
 
 private:
   Vec3 origin_ = Vec3::Zero();
-  double cell_ = 1;
+  double cell_ = 1, inverseCell_ = 1;
   std::array<int, 3> dims_{0, 0, 0};
   std::vector<std::uint32_t> start_;  // per cell, into order_ (one more entry at the end)
   std::vector<std::uint32_t> order_;  // point indices sorted by cell
@@ -53,6 +90,7 @@ private:
 // t in [from, to] (to may exceed 2 pi; a whole circle has from = 0, to = 2 pi).
 struct Arc {
   Vec3 centre, e1, e2, axis;
+  Vec3 start, finish;  // the points at from and to
   double radius = 0, from = 0, to = 0;
   std::array<std::uint32_t, 2> spheres{0, 0};  // the two spheres it lies on
 };
@@ -117,6 +155,15 @@ private:
   std::vector<std::array<std::uint32_t, 3>> vertexSpheres_;  // the three spheres meeting at each vertex
   std::vector<Vec3> samples_;
   std::vector<Owner> owners_;
+  // The samples of one cell that lie on one patch (consecutive in the cell order), in a ball:
+  // a query skips the whole run when the ball is too far.
+  struct SampleRun {
+    Vec3 centre;
+    double radius;
+    std::uint32_t begin, end;  // positions in sampleCells_' order
+  };
+  std::vector<SampleRun> runs_;
+  std::vector<std::uint32_t> cellRuns_;  // per cell, its first run (one more entry at the end)
   PointCells sphereCells_, sampleCells_;
   double spacing_ = 0.5;
   double maxRadius_ = 0;
