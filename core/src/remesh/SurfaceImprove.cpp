@@ -21,10 +21,29 @@ using HH = SurfaceMesh::HalfedgeHandle;
 
 constexpr double kDeg = 180.0 / M_PI;
 
-double minAngleOf(const Vec3& a, const Vec3& b, const Vec3& c) {
-  const auto t = triangleAngles(a, b, c);
-  return std::min({t[0], t[1], t[2]});
+// The angle at p between the sides to q and r, in degrees, computed as triangleAngles does.
+double cornerAngle(const Vec3& p, const Vec3& q, const Vec3& r) {
+  const Vec3 u = q - p, v = r - p;
+  const double c = u.dot(v) / std::max(u.norm() * v.norm(), 1e-300);
+  return std::acos(std::clamp(c, -1.0, 1.0)) * kDeg;
 }
+
+// The smallest (or largest) angle of a triangle faces its shortest (longest) side: one acos
+// instead of three, the hot path of flips and collapses. Sides equal to rounding all count, so
+// the value is triangleAngles' own.
+double extremeAngle(const Vec3& a, const Vec3& b, const Vec3& c, bool largest) {
+  const double side[3] = {(b - c).squaredNorm(), (c - a).squaredNorm(), (a - b).squaredNorm()};  // facing a, b, c
+  const double pick = largest ? std::max({side[0], side[1], side[2]}) : std::min({side[0], side[1], side[2]});
+  double angle = largest ? -1.0 : 1e300;
+  for (int k = 0; k < 3; ++k) {
+    if (largest ? side[k] < pick * (1 - 1e-9) : side[k] > pick * (1 + 1e-9)) continue;
+    const double at = k == 0 ? cornerAngle(a, b, c) : k == 1 ? cornerAngle(b, a, c) : cornerAngle(c, a, b);
+    angle = largest ? std::max(angle, at) : std::min(angle, at);
+  }
+  return angle;
+}
+
+double minAngleOf(const Vec3& a, const Vec3& b, const Vec3& c) { return extremeAngle(a, b, c, false); }
 
 std::array<VH, 3> faceVertices(const SurfaceMesh& m, FH f) {
   auto it = m.cfv_begin(f);
@@ -39,8 +58,7 @@ std::array<VH, 3> faceVertices(const SurfaceMesh& m, FH f) {
 struct AngleScore {
   double minAngle, maxAngle;
   double operator()(const Vec3& a, const Vec3& b, const Vec3& c) const {
-    const auto t = triangleAngles(a, b, c);
-    const double lo = std::min({t[0], t[1], t[2]}), hi = std::max({t[0], t[1], t[2]});
+    const double lo = extremeAngle(a, b, c, false), hi = extremeAngle(a, b, c, true);
     return std::min(lo / minAngle, (180.0 - hi) / (180.0 - maxAngle));
   }
 };
