@@ -608,9 +608,10 @@ bool flipKeepsClear(const SurfaceMesh& m, EH e, const EdgeFlipCheck& g, const Cr
 }
 
 // Flip the edge when the two new triangles are better by `score`, the shape barely changes and
-// nothing folds. Returns true when flipped.
+// nothing folds. Returns true when flipped; `byGuard`, when given, says whether only the
+// crossing guard refused.
 template <class Score>
-bool tryFlip(SurfaceMesh& m, EH e, double maxDihedral, const Score& score, CrossingGuard& guard) {
+bool tryFlip(SurfaceMesh& m, EH e, double maxDihedral, const Score& score, CrossingGuard& guard, bool* byGuard = nullptr) {
   EdgeFlipCheck g;
   if (!flipGeometry(m, e, g) || !m.is_flip_ok(e)) return false;
   const Vec3 a = m.position(g.a), b = m.position(g.b), c = m.position(g.c), d = m.position(g.d);
@@ -622,7 +623,10 @@ bool tryFlip(SurfaceMesh& m, EH e, double maxDihedral, const Score& score, Cross
   const double before = std::min(score(a, b, c), score(b, a, d));
   const double after = std::min(score(c, d, b), score(d, c, a));
   if (after <= before + 1e-9) return false;
-  if (!flipKeepsClear(m, e, g, guard)) return false;
+  if (!flipKeepsClear(m, e, g, guard)) {
+    if (byGuard) *byGuard = true;
+    return false;
+  }
   m.flip(e);
   guard.update(m, std::array<FH, 2>{m.face_handle(m.halfedge_handle(e, 0)), m.face_handle(m.halfedge_handle(e, 1))});
   return true;
@@ -727,10 +731,30 @@ std::size_t improveByFlips(SurfaceMesh& mesh, double maxDihedralChange, bool avo
   std::size_t flips = 0;
   const MinAngleScore score;
   CrossingGuard guard(mesh, avoidCrossings);
+  // An edge refused once is refused again while its quad and the rings of the quad's corners stay
+  // as they were (those decide whether the new edge exists already): a pass tries only the edges
+  // a flip has touched since, and those the crossing guard refused (its answer depends on faces
+  // farther away). The flips made are those of full passes.
+  std::vector<char> untried(mesh.n_edges(), 1);
+  auto touch = [&](VH v) {
+    for (FH f : mesh.vf_range(v))
+      for (EH around : mesh.fe_range(f)) untried[std::size_t(around.idx())] = 1;
+  };
   for (int pass = 0; pass < 20; ++pass) {
     std::size_t now = 0;
-    for (EH e : mesh.edges())
-      if (tryFlip(mesh, e, maxDihedralChange, score, guard)) ++now;
+    for (EH e : mesh.edges()) {
+      if (!untried[std::size_t(e.idx())]) continue;
+      untried[std::size_t(e.idx())] = 0;
+      bool byGuard = false;
+      const HH h = mesh.halfedge_handle(e, 0);
+      const VH a = mesh.from_vertex_handle(h), b = mesh.to_vertex_handle(h);
+      if (tryFlip(mesh, e, maxDihedralChange, score, guard, &byGuard)) {
+        ++now;
+        for (VH v : {a, b, mesh.from_vertex_handle(h), mesh.to_vertex_handle(h)}) touch(v);
+      } else if (byGuard) {
+        untried[std::size_t(e.idx())] = 1;
+      }
+    }
     flips += now;
     if (now == 0) break;
   }
