@@ -286,6 +286,31 @@ TEST(Remesh, DendriteD001StaysWithinACellWhereTheGridResolvesIt) {
   EXPECT_NEAR(q.volume / original.volume, 1.0, 0.01);
 }
 
+// The niivue brain: sheets 3e-5 apart, which the grid joins, leave tubes thinner than a cell and
+// three edges around, where every flip, collapse or move folded or pinched the tube (four
+// clusters of faces from 17.5° to 131.6°). Those tubes are cut across. The input is up to 9.7
+// cells from the result where it is thinner than a cell; elsewhere within one.
+TEST(Remesh, BrainTubesThinnerThanACellAreCutToKeepTheAngleBounds) {
+  const auto data = test::sharedData();
+  if (data.empty()) GTEST_SKIP() << "shared/data is not present";
+  const ReadResult read = readFile(data / "surface-bio/niivue_simplify_brain.obj");
+  const SurfaceMesh& in = *read.data.get<SurfaceMesh>();
+  const TriangleArrays input = toArrays(in, false);
+  const Remeshed remeshed = remeshAndCheck(in, RemeshOptions{});
+  const RemeshResult& r = remeshed.result;
+  const double cell = r.metrics.number("grid.cell");
+  ASSERT_GT(cell, 0);
+  EXPECT_EQ(r.metrics.number("repair.bad_after", -1), 0);
+  EXPECT_GT(r.metrics.number("repair.necks_cut"), 0);
+  EXPECT_LE(r.metrics.number("repair.necks_cut"), 20) << "only the tubes with faces outside the bounds";
+  EXPECT_TRUE(logMentions(r, "tubes thinner than the grid resolves were cut"));
+  const SurfaceDistanceResult d = surfaceDistance(remeshed.out, input, 100000, 12345);
+  EXPECT_LE(d.maxAtoB, cell) << "output to input: " << d.maxAtoB / cell << " cells";
+  const ResolvedDistance resolved = inputToOutputWhereResolved(input, remeshed.out, cell, 20000, 12345);
+  EXPECT_LE(resolved.inputToOutput, cell) << resolved.inputToOutput / cell << " cells";
+  EXPECT_NEAR(remeshed.q.volume / std::abs(analyzeSurface(input.points, input.triangles).volume), 1.0, 0.01);
+}
+
 class RemeshSharedData : public ::testing::TestWithParam<std::tuple<const char*, std::int64_t>> {};
 
 TEST_P(RemeshSharedData, MeetsTheTargets) {

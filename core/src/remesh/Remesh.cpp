@@ -19,6 +19,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <tuple>
 
 namespace bimesh {
 namespace {
@@ -31,6 +32,8 @@ using util::PhaseTimer;
 constexpr double kCellsAcrossThinnest = 1.5;
 // The automatic resolution's range: the default's, up to what a few million triangles give.
 constexpr int kAutoResolutionMin = 128, kAutoResolutionMax = 512;
+// A tube less than this many cells around (1.5 cells across) is thinner than the grid resolves.
+constexpr double kNeckGirthCells = 1.5 * M_PI;
 
 // The thinnest wall or gap between facing sheets of the input, up to maxDistance (infinity when
 // there is none): rays from the triangles' centres along both normal directions. A hit counts
@@ -296,6 +299,165 @@ void fitFaceCentres(TriangleArrays& s, const TriangleBvh& input, double reach, d
   P = original;  // did not settle
 }
 
+// Tubes of the grid surface three edges around (a cycle of three edges that bounds no face) and
+// less than kNeckGirthCells cells around, where faces outside the angle bounds are: cut across
+// and capped with a triangle on each side. On such a neck, thinner than the grid resolves, every
+// flip, collapse or move folds or pinches the tube (the brain: four clusters down to 17.5°). The two
+// caps are moved apart, a quarter of the way towards their sides' other neighbours. Returns the
+// number of necks cut; the mesh is built anew when there is one, without the parts smaller than
+// a cell that cuts set free, or all but the largest (`dropped` counts them).
+std::size_t cutThinNecks(SurfaceMesh& mesh, double cell, double minAngle, double maxAngle, bool keepLargestOnly,
+                         std::size_t& dropped) {
+  const double maxGirth = kNeckGirthCells * cell;
+  TriangleArrays s = toArrays(mesh, false);
+  auto& P = s.points;
+  auto& T = s.triangles;
+  std::vector<std::vector<std::int32_t>> facesOf(P.size());
+  for (std::size_t f = 0; f < T.size(); ++f)
+    for (std::int32_t v : T[f]) facesOf[v].push_back(std::int32_t(f));
+  auto neighbours = [&](std::int32_t v) {
+    std::vector<std::int32_t> n;
+    for (std::int32_t f : facesOf[v])
+      for (std::int32_t w : T[f])
+        if (w != v) n.push_back(w);
+    std::sort(n.begin(), n.end());
+    n.erase(std::unique(n.begin(), n.end()), n.end());
+    return n;
+  };
+  auto isFace = [&](std::int32_t a, std::int32_t b, std::int32_t c) {
+    for (std::int32_t f : facesOf[a])
+      if (std::count(T[f].begin(), T[f].end(), b) && std::count(T[f].begin(), T[f].end(), c)) return true;
+    return false;
+  };
+  // Vertices within two rings of a face outside the bounds.
+  std::vector<char> near(P.size(), 0);
+  for (const Triangle& t : T) {
+    const auto a = triangleAngles(P[t[0]], P[t[1]], P[t[2]]);
+    if (std::min({a[0], a[1], a[2]}) >= minAngle && std::max({a[0], a[1], a[2]}) <= maxAngle) continue;
+    for (std::int32_t v : t)
+      for (std::int32_t w : neighbours(v)) {
+        near[w] = 1;
+        for (std::int32_t x : neighbours(w)) near[x] = 1;
+      }
+  }
+  struct Cycle {
+    double girth;
+    std::array<std::int32_t, 3> v;
+  };
+  std::vector<Cycle> cycles;
+  for (std::int32_t a = 0; a < std::int32_t(P.size()); ++a) {
+    if (!near[a]) continue;
+    const std::vector<std::int32_t> na = neighbours(a);
+    for (std::int32_t b : na) {
+      for (std::int32_t w : neighbours(b)) {
+        if (w < b || !std::binary_search(na.begin(), na.end(), w) || isFace(a, b, w)) continue;
+        const double girth = (P[a] - P[b]).norm() + (P[b] - P[w]).norm() + (P[w] - P[a]).norm();
+        std::array<std::int32_t, 3> v{a, b, w};
+        std::sort(v.begin(), v.end());
+        if (girth < maxGirth) cycles.push_back({girth, v});
+      }
+    }
+  }
+  std::sort(cycles.begin(), cycles.end(), [](const Cycle& x, const Cycle& y) { return std::tie(x.girth, x.v) < std::tie(y.girth, y.v); });
+  cycles.erase(std::unique(cycles.begin(), cycles.end(), [](const Cycle& x, const Cycle& y) { return x.v == y.v; }), cycles.end());
+  // One cut per neighbourhood: a cycle with a vertex in the faces around a cut waits.
+  std::vector<char> used(P.size(), 0);
+  std::size_t cut = 0;
+  for (const Cycle& c : cycles) {
+    bool free = true;
+    for (std::int32_t v : c.v) free = free && !used[v];
+    if (!free) continue;
+    // The faces around the cycle, in the two groups it separates them into.
+    std::vector<std::int32_t> star;
+    for (std::int32_t v : c.v) star.insert(star.end(), facesOf[v].begin(), facesOf[v].end());
+    std::sort(star.begin(), star.end());
+    star.erase(std::unique(star.begin(), star.end()), star.end());
+    auto onCycle = [&](std::int32_t x, std::int32_t y) {
+      return std::count(c.v.begin(), c.v.end(), x) && std::count(c.v.begin(), c.v.end(), y);
+    };
+    std::vector<int> group(star.size(), -1);
+    int groups = 0;
+    for (std::size_t i = 0; i < star.size(); ++i) {
+      if (group[i] >= 0) continue;
+      std::vector<std::size_t> stack{i};
+      group[i] = groups;
+      while (!stack.empty()) {
+        const Triangle& t = T[star[stack.back()]];
+        stack.pop_back();
+        for (std::size_t j = 0; j < star.size(); ++j) {
+          if (group[j] >= 0) continue;
+          const Triangle& u = T[star[j]];
+          int shared = 0;
+          std::int32_t e[2];
+          for (std::int32_t x : t)
+            if (std::count(u.begin(), u.end(), x) && shared < 2) e[shared++] = x;
+          if (shared == 2 && !onCycle(e[0], e[1])) {
+            group[j] = groups;
+            stack.push_back(j);
+          }
+        }
+      }
+      ++groups;
+    }
+    if (groups != 2) continue;
+    std::vector<std::int32_t> around;
+    for (std::int32_t f : star) around.insert(around.end(), T[f].begin(), T[f].end());
+    // Side 0 runs along loop[0] -> loop[1] -> loop[2], side 1 the other way; each cap runs
+    // against its side.
+    auto directed = [&](int side, std::int32_t x, std::int32_t y) {
+      for (std::size_t i = 0; i < star.size(); ++i) {
+        if (group[i] != side) continue;
+        const Triangle& t = T[star[i]];
+        for (int k = 0; k < 3; ++k)
+          if (t[k] == x && t[(k + 1) % 3] == y) return true;
+      }
+      return false;
+    };
+    std::array<std::int32_t, 3> loop = c.v;
+    if (!directed(0, loop[0], loop[1])) std::swap(loop[1], loop[2]);
+    if (!directed(0, loop[0], loop[1]) || !directed(0, loop[1], loop[2]) || !directed(0, loop[2], loop[0]) ||
+        !directed(1, loop[1], loop[0]) || !directed(1, loop[2], loop[1]) || !directed(1, loop[0], loop[2]))
+      continue;
+    std::array<std::int32_t, 3> copy;
+    for (int k = 0; k < 3; ++k) {
+      copy[k] = std::int32_t(P.size());
+      P.push_back(P[loop[k]]);
+    }
+    // Where each copy goes: towards the mean of its side's other neighbours.
+    std::array<Vec3, 3> moved[2];
+    for (int side = 0; side < 2; ++side)
+      for (int k = 0; k < 3; ++k) {
+        Vec3 sum = Vec3::Zero();
+        int n = 0;
+        for (std::size_t i = 0; i < star.size(); ++i) {
+          if (group[i] != side || !std::count(T[star[i]].begin(), T[star[i]].end(), loop[k])) continue;
+          for (std::int32_t x : T[star[i]])
+            if (!std::count(loop.begin(), loop.end(), x)) {
+              sum += P[x];
+              ++n;
+            }
+        }
+        moved[side][k] = n ? Vec3(0.75 * P[loop[k]] + 0.25 * sum / n) : P[loop[k]];
+      }
+    for (std::size_t i = 0; i < star.size(); ++i)
+      if (group[i] == 1)
+        for (std::int32_t& x : T[star[i]])
+          for (int k = 0; k < 3; ++k)
+            if (x == loop[k]) x = copy[k];
+    for (int k = 0; k < 3; ++k) {
+      P[loop[k]] = moved[0][k];
+      P[copy[k]] = moved[1][k];
+    }
+    T.push_back({loop[1], loop[0], loop[2]});
+    T.push_back({copy[0], copy[1], copy[2]});
+    ++cut;
+    for (std::int32_t v : around) used[v] = 1;
+    used.resize(P.size(), 1);
+  }
+  if (cut) mesh = buildSurfaceMesh(dropSmallParts(s, cell, keepLargestOnly, dropped));
+  return cut;
+}
+
 }  // namespace
 
 ResolvedDistance inputToOutputWhereResolved(const TriangleArrays& input, const TriangleArrays& output, double cell,
@@ -472,7 +634,25 @@ RemeshResult remeshSurface(const SurfaceMesh& input, const RemeshOptions& o, con
     const Progress repairProgress = progress.subRange(0.80, 0.95);
     const AngleRepairReport rr = repairAngles(mesh, repair, shape, &repairProgress);
     metrics.set("repair.bad_before", rr.badBefore);
-    metrics.set("repair.bad_after", rr.badAfter);
+    std::size_t badAfter = rr.badAfter;
+    if (badAfter > 0) {
+      std::size_t cuts = 0, freed = 0;
+      for (int round = 0; round < 4 && badAfter > 0; ++round) {
+        std::size_t dropped = 0;
+        const std::size_t now = cutThinNecks(mesh, h, o.minAngle, o.maxAngle, o.keepLargestOnly, dropped);
+        if (now == 0) break;
+        cuts += now;
+        freed += dropped;
+        badAfter = repairAngles(mesh, repair, shape).badAfter;
+      }
+      metrics.set("repair.necks_cut", cuts);
+      metrics.set("dropped_parts", droppedParts + freed);
+      if (cuts)
+        result.log.push_back(std::to_string(cuts) + " tubes thinner than the grid resolves were cut across, where no other change "
+                             "kept their triangles within the angle bounds" +
+                             (freed ? " (" + std::to_string(freed) + " parts smaller than a cell they held were dropped)" : ""));
+    }
+    metrics.set("repair.bad_after", badAfter);
     // Reach the input's sub-cell features (spikes, sharp rims) within 3/4 cell where the angle
     // bounds allow it.
     const std::vector<Vec3> samples = sampleSurface(surface, 100000, 7);
