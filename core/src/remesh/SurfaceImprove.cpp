@@ -861,15 +861,21 @@ void remeshIsotropic(SurfaceMesh& mesh, const IsotropicOptions& options, const S
     mesh.garbage_collection();
     creases.mark(mesh);
     guard.renumbered();
-    // Flip towards valence 6 (where the angles do not suffer), never across a crease.
+    // Flip towards valence 6 (where the angles do not suffer), never across a crease. The
+    // valences are kept as the flips change them (counting them each time was a tenth of this).
+    std::vector<int> valence(mesh.n_vertices());
+    for (VH v : mesh.vertices()) valence[std::size_t(v.idx())] = int(mesh.valence(v));
     for (EH e : mesh.edges()) {
       EdgeFlipCheck g;
-      if (creases.sharp(e) || !flipGeometry(mesh, e, g) || !mesh.is_flip_ok(e)) continue;
+      if (creases.sharp(e) || !flipGeometry(mesh, e, g)) continue;
       auto dev = [](int valence) { return (valence - 6) * (valence - 6); };
-      const int va = int(mesh.valence(g.a)), vb = int(mesh.valence(g.b)), vc = int(mesh.valence(g.c)), vd = int(mesh.valence(g.d));
+      int& va = valence[std::size_t(g.a.idx())];
+      int& vb = valence[std::size_t(g.b.idx())];
+      int& vc = valence[std::size_t(g.c.idx())];
+      int& vd = valence[std::size_t(g.d.idx())];
       const int before = dev(va) + dev(vb) + dev(vc) + dev(vd);
       const int after = dev(va - 1) + dev(vb - 1) + dev(vc + 1) + dev(vd + 1);
-      if (after >= before) continue;
+      if (after >= before || !mesh.is_flip_ok(e)) continue;
       const Vec3 a = mesh.position(g.a), b = mesh.position(g.b), c = mesh.position(g.c), d = mesh.position(g.d);
       if (unitTriangleNormal(a, b, c).dot(unitTriangleNormal(b, a, d)) < std::cos(20.0 / kDeg)) continue;
       // The quad must be convex: in a concave one the new faces would overlap.
@@ -880,6 +886,7 @@ void remeshIsotropic(SurfaceMesh& mesh, const IsotropicOptions& options, const S
       if (newMin < std::min(oldMin, 30.0)) continue;
       if (!flipKeepsClear(mesh, e, g, guard)) continue;
       mesh.flip(e);
+      --va, --vb, ++vc, ++vd;
       guard.update(mesh, std::array<FH, 2>{mesh.face_handle(mesh.halfedge_handle(e, 0)), mesh.face_handle(mesh.halfedge_handle(e, 1))});
     }
     const auto classes = colourClasses(mesh);
