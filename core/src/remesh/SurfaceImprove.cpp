@@ -905,7 +905,8 @@ void remeshIsotropic(SurfaceMesh& mesh, const IsotropicOptions& options, const S
         if (relaxed[k] == Relaxed::deferred && moveIfClear(mesh, cls[k], targets[k], guard)) guard.updateAround(mesh, cls[k]);
     }
   }
-  mesh.garbage_collection();
+  // After the last collapses the mesh was collected already (flips and moves delete nothing).
+  if (options.iterations <= 0) mesh.garbage_collection();
 }
 
 // ---------------------------------------------------------------------------------------------
