@@ -174,6 +174,14 @@ std::size_t keepComponents(TriangleArrays& a, Keep&& keep) {
   return droppedParts;
 }
 
+// OpenMesh's garbage collection costs as much with nothing to collect: look first.
+void collectGarbage(SurfaceMesh& mesh) {
+  for (auto v : mesh.all_vertices())
+    if (mesh.status(v).deleted()) return mesh.garbage_collection();
+  for (auto f : mesh.all_faces())
+    if (mesh.status(f).deleted()) return mesh.garbage_collection();
+}
+
 // Moves every vertex onto the exact surface. Moves that would turn a triangle over, or push one
 // of its angles past [minAngle, maxAngle] where it was not already worse, are undone: near the
 // cusps and tight creases of the exact surface such vertices stay on the (half-cell close)
@@ -210,18 +218,28 @@ std::size_t projectOntoSurface(SurfaceMesh& mesh, Project&& project, double minA
     return (now.minAngle < minAngle && now.minAngle < was.minAngle) || (now.maxAngle > maxAngle && now.maxAngle > was.maxAngle);
   };
   // Undoing a move can spoil a neighbour that kept its own: repeat until nothing changes (at
-  // worst every vertex is back where it was).
+  // worst every vertex is back where it was). Only the faces around vertices just put back can
+  // change their answer.
   std::size_t reverted = 0;
-  for (int pass = 0; pass < 16; ++pass) {
+  std::vector<SurfaceMesh::FaceHandle> check(mesh.faces().begin(), mesh.faces().end());
+  std::vector<char> queued(mesh.n_faces(), 0);
+  for (int pass = 0; pass < 16 && !check.empty(); ++pass) {
     std::vector<SurfaceMesh::VertexHandle> undo;
-    for (auto f : mesh.faces())
+    for (auto f : check)
       if (spoiled(f))
         for (auto v : mesh.fv_range(f)) undo.push_back(v);
+    check.clear();
+    std::fill(queued.begin(), queued.end(), 0);
     std::size_t changed = 0;
     for (auto v : undo)
       if (mesh.point(v) != before[v.idx()]) {
         mesh.set_point(v, before[v.idx()]);
         ++changed;
+        for (auto f : mesh.vf_range(v))
+          if (!queued[std::size_t(f.idx())]) {
+            queued[std::size_t(f.idx())] = 1;
+            check.push_back(f);
+          }
       }
     if (changed == 0) break;
     reverted += changed;
@@ -418,7 +436,7 @@ MolecularSurfaceResult molecularSurface(const std::vector<Sphere>& atoms, const 
     const Progress repairProgress = progress.subRange(0.75, 0.88);
     const SurfaceMesh beforeRepair = mesh;
     const AngleRepairReport rr = repairAngles(mesh, repair, shape, &repairProgress);
-    mesh.garbage_collection();
+    collectGarbage(mesh);
     // The repair has been seen to leave non-manifold edges (at creases of accessible surfaces);
     // then its result is not used.
     const SurfaceQuality repaired = analyzeSurface(mesh);
