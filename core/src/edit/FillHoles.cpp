@@ -6,6 +6,8 @@
 #include <bimesh/quality/Quality.h>
 #include <bimesh/remesh/SurfaceImprove.h>
 
+#include "mesh/CollectGarbage.h"
+
 #include <Eigen/SparseLU>
 
 #include <algorithm>
@@ -518,7 +520,7 @@ HoleFillResult fillHoles(const SurfaceMesh& input, const HoleFillOptions& option
         }
       }
       splitEdgesJoinedOutside(patch.mesh, mesh, {});
-      patch.mesh.garbage_collection();
+      collectGarbage(patch.mesh);
       const TriangleArrays patchArrays = arraysOf(patch.mesh);
       if (options.avoidIntersections && crosses(patchArrays, surfaceTree, surface, accepted)) continue;
       hole.fairing = fairing;

@@ -4,6 +4,7 @@
 #include <bimesh/geometry/SelfIntersection.h>
 
 #include "edit/Soup.h"
+#include "mesh/CollectGarbage.h"
 #include "util/UnionFind.h"
 
 #include <algorithm>
@@ -249,7 +250,7 @@ DegenerateCounts fixDegenerateFaces(SurfaceMesh& m, double mergeDistance, const 
       m.delete_face(f, false);
       ++counts.removed;
     }
-  m.garbage_collection();
+  collectGarbage(m);
   return counts;
 }
 

@@ -7,6 +7,8 @@
 #include <bimesh/quality/Quality.h>
 #include <bimesh/remesh/SurfaceImprove.h>
 
+#include "mesh/CollectGarbage.h"
+
 #include <OpenMesh/Tools/Decimater/DecimaterT.hh>
 #include <OpenMesh/Tools/Decimater/ModAspectRatioT.hh>
 #include <OpenMesh/Tools/Decimater/ModNormalDeviationT.hh>
@@ -174,7 +176,7 @@ void removeGuards(SurfaceMesh& patch) {
   if (!patch.get_property_handle(origin, kOriginProperty)) return;
   for (VH v : patch.vertices())
     if (patch.property(origin, v) == kGuardOrigin) patch.delete_vertex(v, false);
-  patch.garbage_collection();
+  collectGarbage(patch);
 }
 
 // Intersections between the triangles of `piece` and those of `kept`, and among the triangles
@@ -329,7 +331,7 @@ void remeshOnto(SurfaceMesh& mesh, const TriangleArrays& reference, double targe
     remeshIsotropic(mesh, iso, shape, &remeshing);
     if (b.minAngle > 0) repairAngles(mesh, repair, shape, &repairing);
   }
-  mesh.garbage_collection();
+  collectGarbage(mesh);
 }
 
 // Faces of a patch whose three edges are all on its border (a selected face on its own) have
@@ -762,7 +764,7 @@ SurfaceMesh decimateWithin(SurfaceMesh mesh, const CoarsenOptions& o, double tol
     else decimater.decimate(0);
     decimater.set_observer(nullptr);
     progress.throwIfCancelled();
-    target.garbage_collection();
+    collectGarbage(target);
   };
   // On a regular, anisotropic grid every first collapse makes an angle below the bound, so the
   // angle module can refuse them all; then it allows half the bound, and the repair below lifts
@@ -774,7 +776,7 @@ SurfaceMesh decimateWithin(SurfaceMesh mesh, const CoarsenOptions& o, double tol
     mesh = original;
     collapse(mesh, 0.5 * o.minAngle);
   }
-  mesh.garbage_collection();
+  collectGarbage(mesh);
   for (VH v : mesh.vertices()) mesh.status(v).set_locked(false);
   for (auto e : mesh.edges()) mesh.status(e).set_feature(false);
   for (VH v : mesh.vertices()) mesh.status(v).set_feature(false);
@@ -791,7 +793,7 @@ SurfaceMesh decimateWithin(SurfaceMesh mesh, const CoarsenOptions& o, double tol
   if (!local) {
     // Lift the angles still below the bound, on the input's surface and within the error bound.
     if (o.minAngle > 0) repairAngles(mesh, repair, shape, &repairing);
-    mesh.garbage_collection();
+    collectGarbage(mesh);
     return mesh;
   }
   // The decimated region goes back into the input: the same faces around, checked for crossings.
@@ -904,7 +906,7 @@ SurfaceMesh refineSurface(const SurfaceMesh& input, const RefineOptions& options
         loop(1);
       }
       loop.detach();
-      mesh.garbage_collection();
+      collectGarbage(mesh);
     }
   } else {
     if (!(o.targetEdge > 0)) throw ParamError("target_edge must be above 0 for isotropic refinement");

@@ -1,4 +1,5 @@
 #include "molecule/Creases.h"
+#include "mesh/CollectGarbage.h"
 
 #include <bimesh/quality/Quality.h>
 #include <bimesh/geometry/SelfIntersection.h>
@@ -806,7 +807,7 @@ private:
         }
       }
     }
-    mesh_.garbage_collection();
+    collectGarbage(mesh_);
     guard_.rebuild();
   }
 
@@ -941,7 +942,7 @@ private:
         }
       }
     }
-    mesh_.garbage_collection();
+    collectGarbage(mesh_);
     guard_.rebuild();
   }
 
@@ -1000,7 +1001,7 @@ private:
         changes += done;
         report_.repairs += done;
       }
-      mesh_.garbage_collection();
+      collectGarbage(mesh_);
       guard_.rebuild();
       if (changes == 0) return;
     }
@@ -1052,7 +1053,7 @@ private:
         }
       }
     }
-    mesh_.garbage_collection();
+    collectGarbage(mesh_);
     guard_.rebuild();
   }
 
@@ -1077,7 +1078,7 @@ CreaseReport followCreases(SurfaceMesh& mesh, const SphereUnion& surface, double
   ClashGuard guard(mesh, h);
   report.splits = splitAcrossCreases(mesh, surface, h, on, guard);
   report.collapses = collapseNearCreases(mesh, on, h, guard);
-  mesh.garbage_collection();
+  collectGarbage(mesh);
   // Flips only between nearly coplanar triangles: never across a crease.
   improveByFlips(mesh);
   guard.rebuild();

@@ -1,5 +1,6 @@
 #include <bimesh/molecule/MolecularSurface.h>
 
+#include "mesh/CollectGarbage.h"
 #include "molecule/Creases.h"
 #include "molecule/SphereUnion.h"
 #include "util/PhaseTimer.h"
@@ -172,14 +173,6 @@ std::size_t keepComponents(TriangleArrays& a, Keep&& keep) {
     }
   a.points = std::move(usedPoints);
   return droppedParts;
-}
-
-// OpenMesh's garbage collection costs as much with nothing to collect: look first.
-void collectGarbage(SurfaceMesh& mesh) {
-  for (auto v : mesh.all_vertices())
-    if (mesh.status(v).deleted()) return mesh.garbage_collection();
-  for (auto f : mesh.all_faces())
-    if (mesh.status(f).deleted()) return mesh.garbage_collection();
 }
 
 // Moves every vertex onto the exact surface. Moves that would turn a triangle over, or push one
@@ -469,7 +462,7 @@ MolecularSurfaceResult molecularSurface(const std::vector<Sphere>& atoms, const 
     metrics.set("creases.remesh_flips", creases.remeshFlips);
     metrics.set("creases.remesh_moves", creases.remeshMoves);
     metrics.set("creases.repairs", creases.repairs);
-    mesh.garbage_collection();
+    collectGarbage(mesh);
     timer.lap("creases");
   }
 

@@ -9,6 +9,7 @@
 #include <bimesh/remesh/SignedDistance.h>
 #include <bimesh/remesh/SurfaceImprove.h>
 
+#include "mesh/CollectGarbage.h"
 #include "util/PhaseTimer.h"
 #include "util/UnionFind.h"
 
@@ -661,7 +662,7 @@ RemeshResult remeshSurface(const SurfaceMesh& input, const RemeshOptions& o, con
     metrics.set("fit.far_after", fit.farAfter);
     timer.lap("improvement");
   }
-  mesh.garbage_collection();
+  collectGarbage(mesh);
 
   // 6. Check and measure.
   TriangleArrays out = toArrays(mesh, false);

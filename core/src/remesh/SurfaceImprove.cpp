@@ -3,6 +3,8 @@
 #include <bimesh/quality/Quality.h>
 #include <bimesh/remesh/SurfaceImprove.h>
 
+#include "mesh/CollectGarbage.h"
+
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
@@ -858,7 +860,7 @@ void remeshIsotropic(SurfaceMesh& mesh, const IsotropicOptions& options, const S
         if (tryCollapse(mesh, h, creases, minAngle, [](double worst) { return worst > 5.0; }, guard)) break;
       }
     }
-    mesh.garbage_collection();
+    collectGarbage(mesh);
     creases.mark(mesh);
     guard.renumbered();
     // Flip towards valence 6 (where the angles do not suffer), never across a crease. The
@@ -906,7 +908,7 @@ void remeshIsotropic(SurfaceMesh& mesh, const IsotropicOptions& options, const S
     }
   }
   // After the last collapses the mesh was collected already (flips and moves delete nothing).
-  if (options.iterations <= 0) mesh.garbage_collection();
+  if (options.iterations <= 0) collectGarbage(mesh);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -1103,7 +1105,7 @@ AngleRepairReport repairAngles(SurfaceMesh& mesh, const AngleRepairOptions& opti
         }
       }
     }
-    mesh.garbage_collection();
+    collectGarbage(mesh);
     guard.renumbered();
     const std::size_t now = countBad();
     if (now >= previous && pass > 2) {
@@ -1147,7 +1149,7 @@ FitReport fitToPoints(SurfaceMesh& mesh, const std::vector<Vec3>& points, const 
   };
   for (int pass = 0; pass < 12; ++pass) {
     if (progress) progress->throwIfCancelled();
-    mesh.garbage_collection();
+    collectGarbage(mesh);
     guard.renumbered();
     // Whether the faces around `moved` (already in place; `old` their positions before) cross
     // more faces than before.
@@ -1313,7 +1315,7 @@ FitReport fitToPoints(SurfaceMesh& mesh, const std::vector<Vec3>& points, const 
           if (std::size_t(g.idx()) < touched.size()) touched[g.idx()] = 1;
     }
   }
-  mesh.garbage_collection();
+  collectGarbage(mesh);
   return report;
 }
 
