@@ -907,8 +907,7 @@ void remeshIsotropic(SurfaceMesh& mesh, const IsotropicOptions& options, const S
         if (relaxed[k] == Relaxed::deferred && moveIfClear(mesh, cls[k], targets[k], guard)) guard.updateAround(mesh, cls[k]);
     }
   }
-  // After the last collapses the mesh was collected already (flips and moves delete nothing).
-  if (options.iterations <= 0) collectGarbage(mesh);
+  collectGarbage(mesh);
 }
 
 // ---------------------------------------------------------------------------------------------
