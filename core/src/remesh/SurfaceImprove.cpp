@@ -147,6 +147,7 @@ std::vector<std::vector<VH>> colourClasses(const SurfaceMesh& m) {
 // The ring of v in order, and the two neighbours of each ring vertex within the ring.
 std::vector<VH> ring(const SurfaceMesh& m, VH v) {
   std::vector<VH> r;
+  r.reserve(8);  // one allocation for most rings, not four
   for (HH h : m.voh_ccw_range(v)) r.push_back(m.to_vertex_handle(h));
   return r;
 }
