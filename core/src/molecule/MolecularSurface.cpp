@@ -15,6 +15,7 @@
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
 
 #include <algorithm>
 #include <cmath>
@@ -473,16 +474,19 @@ MolecularSurfaceResult molecularSurface(const std::vector<Sphere>& atoms, const 
     mesh = buildSurfaceMesh(out);
     out = toArrays(mesh, false);
   }
-  const SurfaceQuality q = analyzeSurface(out.points, out.triangles);
+  // Where creases of an accessible surface meet in a crevice finer than the grid, a face can
+  // end up through another: say so rather than hand on a surface that cuts itself. The crossing
+  // test runs beside the (serial) measuring.
+  SurfaceQuality q;
+  std::size_t crossing = 0;
+  tbb::parallel_invoke([&] { q = analyzeSurface(out.points, out.triangles); },
+                       [&] { crossing = findSelfIntersections(out.points, out.triangles).size(); });
   if (!q.closed || !q.manifold || !q.consistentlyOriented)
     throw StageFailure("internal error: the molecular surface is not a closed oriented manifold (" +
                        std::to_string(q.boundaryEdges) + " border edges, " + std::to_string(q.nonManifoldEdges) +
                        " non-manifold edges)");
   if (q.volume <= 0) throw StageFailure("internal error: the molecular surface is oriented inward");
   addSurfaceMetrics(metrics, q, false);
-  // Where creases of an accessible surface meet in a crevice finer than the grid, a face can
-  // end up through another: say so rather than hand on a surface that cuts itself.
-  const std::size_t crossing = findSelfIntersections(out.points, out.triangles).size();
   metrics.set("surface.self_intersections", crossing);
   if (crossing)
     result.warnings.push_back(std::to_string(crossing) +
