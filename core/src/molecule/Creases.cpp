@@ -197,9 +197,11 @@ public:
     // The mesh's triangles near any of `made`, each once, against each of `made` near it.
     std::vector<std::pair<Vec3, Vec3>>& boxes = madeBoxes_;
     boxes.clear();
+    madeFloatBoxes_.clear();
     std::pair<Vec3, Vec3> all = bounds(made[0]);
     for (const Corners& t : made) {
       boxes.push_back(bounds(t));
+      madeFloatBoxes_.emplace_back(boxes.back());
       all = {all.first.cwiseMin(boxes.back().first), all.second.cwiseMax(boxes.back().second)};
     }
     const FloatBox near(all);
@@ -210,6 +212,11 @@ public:
       entry.mark = tested;
       const FH f{int(n)};
       if (!entry.box.overlaps(near) || mesh_.status(f).deleted()) return false;
+      // Its filed box (rounded outward) against each new triangle's first: most faces near the
+      // new ones as a whole are near none of them, and need not be read.
+      bool nearOne = false;
+      for (std::size_t i = 0; i < made.size() && !nearOne; ++i) nearOne = entry.box.overlaps(madeFloatBoxes_[i]);
+      if (!nearOne) return false;
       const Corners other = corners(f);
       const auto box = bounds(other);
       for (std::size_t i = 0; i < made.size(); ++i)
@@ -315,6 +322,7 @@ private:
   std::vector<FaceEntry> faces_;
   std::vector<CellRange> ranges_;  // per face, the cells it is listed in
   std::vector<std::pair<Vec3, Vec3>> madeBoxes_;
+  std::vector<FloatBox> madeFloatBoxes_;
   std::vector<std::uint32_t> start_, listed_;  // per cell, the faces listed at the last rebuild (CSR)
   std::vector<std::int32_t> added_;            // per cell, the last face added since, into addedNodes_
   std::vector<AddedNode> addedNodes_;
