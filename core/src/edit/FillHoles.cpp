@@ -6,7 +6,7 @@
 #include <bimesh/quality/Quality.h>
 #include <bimesh/remesh/SurfaceImprove.h>
 
-#include "mesh/CollectGarbage.h"
+#include "mesh/MeshOperations.h"
 
 #include <Eigen/SparseLU>
 
@@ -143,7 +143,7 @@ Patch patchFromTriangulation(const SurfaceMesh& mesh, const HoleLoop& loop, cons
 // Flips an inner edge of the patch that is not locally Delaunay (its opposite angles sum to more
 // than pi), unless the flip would fold the two faces over.
 bool relaxEdge(SurfaceMesh& patch, SurfaceMesh::EdgeHandle e) {
-  if (patch.is_boundary(e) || !patch.is_flip_ok(e)) return false;
+  if (patch.is_boundary(e) || !flipAllowed(patch, e)) return false;
   const HH h = patch.halfedge_handle(e, 0), o = patch.halfedge_handle(e, 1);
   const Vec3 a = patch.position(patch.from_vertex_handle(h)), b = patch.position(patch.to_vertex_handle(h));
   const Vec3 c = patch.position(patch.to_vertex_handle(patch.next_halfedge_handle(h)));

@@ -4,7 +4,7 @@
 #include <bimesh/geometry/SelfIntersection.h>
 
 #include "edit/Soup.h"
-#include "mesh/CollectGarbage.h"
+#include "mesh/MeshOperations.h"
 #include "util/UnionFind.h"
 
 #include <algorithm>
@@ -228,7 +228,7 @@ DegenerateCounts fixDegenerateFaces(SurfaceMesh& m, double mergeDistance, const 
             fixed = true;
             break;
           }
-      } else if (const EH e = m.edge_handle(longest); !m.is_boundary(e) && m.is_flip_ok(e)) {
+      } else if (const EH e = m.edge_handle(longest); !m.is_boundary(e) && flipAllowed(m, e)) {
         m.flip(e);
         const FH g = m.face_handle(m.halfedge_handle(e, 0)), h = m.face_handle(m.halfedge_handle(e, 1));
         if (!isFlat(g) && !isFlat(h)) {

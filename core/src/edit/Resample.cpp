@@ -7,7 +7,7 @@
 #include <bimesh/quality/Quality.h>
 #include <bimesh/remesh/SurfaceImprove.h>
 
-#include "mesh/CollectGarbage.h"
+#include "mesh/MeshOperations.h"
 
 #include <OpenMesh/Tools/Decimater/DecimaterT.hh>
 #include <OpenMesh/Tools/Decimater/ModAspectRatioT.hh>

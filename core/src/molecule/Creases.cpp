@@ -1,5 +1,5 @@
 #include "molecule/Creases.h"
-#include "mesh/CollectGarbage.h"
+#include "mesh/MeshOperations.h"
 
 #include <bimesh/quality/Quality.h>
 #include <bimesh/geometry/SelfIntersection.h>
@@ -492,7 +492,7 @@ std::size_t flipFlatCreaseTriangles(SurfaceMesh& mesh, PatchProperty on, ClashGu
       shared += everywhere;
     }
     const auto edge = mesh.edge_handle(longest);
-    if (shared < 2 || !mesh.is_flip_ok(edge)) continue;
+    if (shared < 2 || !flipAllowed(mesh, edge)) continue;
     const auto opposite = mesh.opposite_halfedge_handle(longest);
     const Vec3 a = mesh.position(mesh.from_vertex_handle(longest)), b = mesh.position(mesh.to_vertex_handle(longest));
     const Vec3 c = mesh.position(mesh.to_vertex_handle(mesh.next_halfedge_handle(longest)));
@@ -849,7 +849,7 @@ private:
       const double before = std::min(score(triangleAngles(pa, pb, pc)), score(triangleAngles(pb, pa, pd)));
       const double after = std::min(score(triangleAngles(pc, pa, pd)), score(triangleAngles(pd, pb, pc)));
       if (forAngles ? after <= before + 1e-6 : after < std::min(before, 25.0)) continue;
-      if (!mesh_.is_flip_ok(e) || guard_.flipClashes(e)) continue;
+      if (!flipAllowed(mesh_, e) || guard_.flipClashes(e)) continue;
       mesh_.flip(e);
       guard_.add(mesh_.face_handle(mesh_.halfedge_handle(e, 0)));
       guard_.add(mesh_.face_handle(mesh_.halfedge_handle(e, 1)));
@@ -866,7 +866,7 @@ private:
       const HH he = mesh_.halfedge_handle(e, 0), opposite = mesh_.opposite_halfedge_handle(he);
       const VH a = mesh_.from_vertex_handle(he), b = mesh_.to_vertex_handle(he);
       const VH c = mesh_.to_vertex_handle(mesh_.next_halfedge_handle(he)), d = mesh_.to_vertex_handle(mesh_.next_halfedge_handle(opposite));
-      if (share(label(a), label(b)) || !share(label(c), label(d)) || !mesh_.is_flip_ok(e)) continue;
+      if (share(label(a), label(b)) || !share(label(c), label(d)) || !flipAllowed(mesh_, e)) continue;
       const Vec3 pa = pos(a), pb = pos(b), pc = pos(c), pd = pos(d);
       const Vec3 reference = (pb - pa).cross(pc - pa) + (pa - pb).cross(pd - pb);
       if (!facesRight(pc, pa, pd, reference, commonOf3(c, a, d)) || !facesRight(pd, pb, pc, reference, commonOf3(d, b, c)) ||

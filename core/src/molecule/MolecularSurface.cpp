@@ -1,6 +1,6 @@
 #include <bimesh/molecule/MolecularSurface.h>
 
-#include "mesh/CollectGarbage.h"
+#include "mesh/MeshOperations.h"
 #include "molecule/Creases.h"
 #include "molecule/SphereUnion.h"
 #include "util/PhaseTimer.h"

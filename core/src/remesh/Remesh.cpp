@@ -9,7 +9,7 @@
 #include <bimesh/remesh/SignedDistance.h>
 #include <bimesh/remesh/SurfaceImprove.h>
 
-#include "mesh/CollectGarbage.h"
+#include "mesh/MeshOperations.h"
 #include "util/PhaseTimer.h"
 #include "util/UnionFind.h"
 

@@ -3,7 +3,7 @@
 #include <bimesh/quality/Quality.h>
 #include <bimesh/remesh/SurfaceImprove.h>
 
-#include "mesh/CollectGarbage.h"
+#include "mesh/MeshOperations.h"
 
 #include <tbb/parallel_for.h>
 
@@ -616,7 +616,7 @@ bool flipKeepsClear(const SurfaceMesh& m, EH e, const EdgeFlipCheck& g, const Cr
 template <class Score>
 bool tryFlip(SurfaceMesh& m, EH e, double maxDihedral, const Score& score, CrossingGuard& guard, bool* byGuard = nullptr) {
   EdgeFlipCheck g;
-  if (!flipGeometry(m, e, g) || !m.is_flip_ok(e)) return false;
+  if (!flipGeometry(m, e, g) || !flipAllowed(m, e)) return false;
   const Vec3 a = m.position(g.a), b = m.position(g.b), c = m.position(g.c), d = m.position(g.d);
   const Vec3 n1 = unitTriangleNormal(a, b, c), n2 = unitTriangleNormal(b, a, d);
   if (n1.dot(n2) < std::cos(maxDihedral / kDeg)) return false;  // a crease: flipping moves the surface
@@ -878,7 +878,7 @@ void remeshIsotropic(SurfaceMesh& mesh, const IsotropicOptions& options, const S
       int& vd = valence[std::size_t(g.d.idx())];
       const int before = dev(va) + dev(vb) + dev(vc) + dev(vd);
       const int after = dev(va - 1) + dev(vb - 1) + dev(vc + 1) + dev(vd + 1);
-      if (after >= before || !mesh.is_flip_ok(e)) continue;
+      if (after >= before || !flipAllowed(mesh, e)) continue;
       const Vec3 a = mesh.position(g.a), b = mesh.position(g.b), c = mesh.position(g.c), d = mesh.position(g.d);
       if (unitTriangleNormal(a, b, c).dot(unitTriangleNormal(b, a, d)) < std::cos(20.0 / kDeg)) continue;
       // The quad must be convex: in a concave one the new faces would overlap.
