@@ -31,11 +31,13 @@ set(_defs
 
 add_executable(bimesh_core_tests
   core/ParamTest.cpp core/ProgressTest.cpp core/RunnerTest.cpp core/QualityTest.cpp core/SurfaceMeshTest.cpp
-  core/IoRoundTripTest.cpp core/IoBadFileTest.cpp core/PipelineTest.cpp
+  core/MeshOperationsTest.cpp core/IoRoundTripTest.cpp core/IoBadFileTest.cpp core/PipelineTest.cpp
   core/GeometryBvhTest.cpp core/WindingNumberTest.cpp core/SelfIntersectionTest.cpp core/SurfaceDistanceTest.cpp
   remesh/MarchingCubesTest.cpp remesh/SignedDistanceTest.cpp remesh/RemeshTest.cpp
   tet/TetGenerateTest.cpp tet/TetSmoothTest.cpp)
 target_link_libraries(bimesh_core_tests PRIVATE bimesh_test_support GTest::gtest_main bimesh_warnings)
+# MeshOperationsTest checks core's own copies of OpenMesh operations (an internal header).
+target_include_directories(bimesh_core_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
 target_compile_definitions(bimesh_core_tests PRIVATE
   BIMESH_EXAMPLE_SURFACE="${PROJECT_SOURCE_DIR}/resources/examples/single-TT.off")
 
