@@ -158,7 +158,9 @@ TEST(Snapping, RefusedSnapsAreSpreadWithoutChangingASign) {
       ASSERT_EQ(g.values[n] >= 0.0f, snapped.values[n] >= 0.0f) << "trial " << trial;
       ASSERT_EQ(g.values[n] == 0.0f, snapped.values[n] == 0.0f) << "trial " << trial;
     }
-    if (closeBefore) EXPECT_LT(closeCutNodes(g), closeBefore) << "trial " << trial;
+    if (closeBefore) {
+      EXPECT_LT(closeCutNodes(g), closeBefore) << "trial " << trial;
+    }
     const TriangleArrays after = marchingCubes(g);
     expectClosedManifold(after, "spread trial " + std::to_string(trial));
     const SurfaceQuality qb = analyzeSurface(before.points, before.triangles), qa = analyzeSurface(after.points, after.triangles);
