@@ -5,11 +5,14 @@
 
 #include "mesh/MeshOperations.h"
 
+#include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <unordered_map>
 
@@ -553,15 +556,19 @@ public:
   explicit Creases(double angle) : cosAngle_(std::cos(angle / kDeg)) {}
   void mark(const SurfaceMesh& m) {
     sharp_.assign(m.n_edges(), 0);
-    for (EH e : m.edges()) {
-      if (m.is_boundary(e)) {
-        sharp_[e.idx()] = 1;
-        continue;
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, m.n_edges(), 4096), [&](const tbb::blocked_range<std::size_t>& range) {
+      for (std::size_t n = range.begin(); n != range.end(); ++n) {
+        const EH e{int(n)};
+        if (m.status(e).deleted()) continue;
+        if (m.is_boundary(e)) {
+          sharp_[n] = 1;
+          continue;
+        }
+        const Vec3 a = m.unitNormal(m.face_handle(m.halfedge_handle(e, 0)));
+        const Vec3 b = m.unitNormal(m.face_handle(m.halfedge_handle(e, 1)));
+        sharp_[n] = a.dot(b) < cosAngle_;
       }
-      const Vec3 a = m.unitNormal(m.face_handle(m.halfedge_handle(e, 0)));
-      const Vec3 b = m.unitNormal(m.face_handle(m.halfedge_handle(e, 1)));
-      sharp_[e.idx()] = a.dot(b) < cosAngle_;
-    }
+    });
   }
   bool sharp(EH e) const { return std::size_t(e.idx()) < sharp_.size() && sharp_[e.idx()]; }
   void set(EH e, bool value) {
@@ -1008,10 +1015,17 @@ AngleRepairReport repairAngles(SurfaceMesh& mesh, const AngleRepairOptions& opti
     auto v = faceVertices(mesh, f);
     return score(mesh.position(v[0]), mesh.position(v[1]), mesh.position(v[2]));
   };
-  auto countBad = [&]() {
-    std::size_t bad = 0;
-    for (FH f : mesh.faces()) bad += faceScore(f) < 1.0;
-    return bad;
+  auto countBad = [&]() {  // in parallel: a count, the same in any order
+    return tbb::parallel_reduce(
+        tbb::blocked_range<std::size_t>(0, mesh.n_faces(), 4096), std::size_t(0),
+        [&](const tbb::blocked_range<std::size_t>& range, std::size_t bad) {
+          for (std::size_t n = range.begin(); n != range.end(); ++n) {
+            const FH f{int(n)};
+            if (!mesh.status(f).deleted()) bad += faceScore(f) < 1.0;
+          }
+          return bad;
+        },
+        std::plus<>());
   };
   report.badBefore = countBad();
   std::size_t previous = report.badBefore;
