@@ -638,13 +638,15 @@ RemeshResult remeshSurface(const SurfaceMesh& input, const RemeshOptions& o, con
     std::size_t badAfter = rr.badAfter;
     if (badAfter > 0) {
       std::size_t cuts = 0, freed = 0;
+      // The repairs after cuts poll cancellation like the first (the bar stays where it is).
+      const Progress afterCutsProgress = progress.subRange(0.95, 0.95);
       for (int round = 0; round < 4 && badAfter > 0; ++round) {
         std::size_t dropped = 0;
         const std::size_t now = cutThinNecks(mesh, h, o.minAngle, o.maxAngle, o.keepLargestOnly, dropped);
         if (now == 0) break;
         cuts += now;
         freed += dropped;
-        badAfter = repairAngles(mesh, repair, shape).badAfter;
+        badAfter = repairAngles(mesh, repair, shape, &afterCutsProgress).badAfter;
       }
       metrics.set("repair.necks_cut", cuts);
       metrics.set("dropped_parts", droppedParts + freed);
